@@ -8,6 +8,7 @@ benchmarks/results/cavity-ghia-<method>.png.
 
     python benchmarks/cavity_accuracy.py [--method lbm|sph] [--re 100 1000]
                                          [--resolutions 50 100 200] [--set key=value ...]
+                                         [--suffix=-re1000]
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ def main() -> None:
     p.add_argument("--re", type=int, nargs="+", default=[100, 1000])
     p.add_argument("--resolutions", type=int, nargs="+", default=[50, 100, 200])
     p.add_argument("--set", action="append", default=[], help="extra case overrides")
+    p.add_argument("--suffix", default="", help="appended to the result file names")
     args = p.parse_args()
     RESULTS.mkdir(exist_ok=True)
     rows, profiles = [], {}
@@ -92,7 +94,7 @@ def write_table(rows, args) -> None:
              "least-squares slope of log L2 vs log N.", f"- {THESIS[args.method]}", "", head]
     for r in rows:
         lines.append("| " + " | ".join(fmt(v) for v in r) + " |")
-    stem = RESULTS / f"cavity-{args.method}-time-vs-error"
+    stem = RESULTS / f"cavity-{args.method}{args.suffix}-time-vs-error"
     stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
     stem.with_suffix(".json").write_text(json.dumps(rows, default=str))
 
@@ -102,7 +104,7 @@ def sys_args(args):
            "--resolutions", *map(str, args.resolutions)]
     for s in args.set:
         out += ["--set", s]
-    return out
+    return out + ([f"--suffix={args.suffix}"] if args.suffix else [])
 
 
 def fmt(v):
@@ -133,7 +135,7 @@ def plot(profiles, args) -> None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
-    path = RESULTS / f"cavity-ghia-{args.method}.png"
+    path = RESULTS / f"cavity-ghia-{args.method}{args.suffix}.png"
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
 

@@ -16,9 +16,10 @@ from pathlib import Path
 import numpy as np
 
 from . import backend
+from .analysis.bubbles import laplace_errors
 from .analysis.metrics import ghia_errors, ghia_profiles, relative_l2
 from .analysis.particles import shepard_sample
-from .analysis.references import martin_moyce, poiseuille_velocity
+from .analysis.references import layered_poiseuille_velocity, martin_moyce, poiseuille_velocity
 from .config.loading import case_to_yaml
 
 SERIES_COLUMNS = ["time", "step", "mass", "kinetic_energy", "max_speed", "mach", "steady_change"]
@@ -41,6 +42,10 @@ class RunResult:
 
 def make_solver(case):
     """The solver for ``case.method`` (backend.init must have been called)."""
+    if case.method == "lbm" and case.second_fluid is not None:
+        from .lbm.two_phase import ColourGradientSolver
+
+        return ColourGradientSolver(case)
     if case.method == "lbm":
         from .lbm.solver import LBMSolver
 
@@ -78,6 +83,11 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
         metrics["profile_l2"] = poiseuille_error(case, snapshot)
     if case.analysis.hydrostatic:
         metrics.update(hydrostatic_errors(case, snapshot))
+    if case.analysis.laplace:
+        metrics.update(laplace_errors(snapshot, case.surface_tension, case.fluid.viscosity,
+                                      case.fluid.density))
+    if case.analysis.layered_poiseuille:
+        metrics["profile_l2"] = layered_poiseuille_error(case, snapshot)
     if case.analysis.dam_break is not None:
         metrics.update(dam_break_errors(case, history))
     if case.method == "sph":
@@ -123,6 +133,25 @@ def poiseuille_error(case, snapshot: dict) -> float:
         profile = shepard_sample(snapshot, points, "u")[:, 0].reshape(len(xs), rows).mean(0)
     exact = poiseuille_velocity(y, ly, case.body_force[0], case.fluid.viscosity)
     return relative_l2(profile, exact)
+
+
+def layered_poiseuille_error(case, snapshot: dict) -> float:
+    """Relative L2 of the x-averaged u_x(y) against the two-layer analytic profile.
+
+    The second fluid's first region must be a flat layer (its level is the interface).
+    """
+    layer = case.second_fluid.regions[0]
+    if layer.shape != "layer" or layer.amplitude != 0:
+        raise ValueError("analysis.layered_poiseuille: second_fluid.regions[0] must be a flat "
+                         "layer")
+    a, b = case.fluid, case.second_fluid
+    fluid_props, second_props = ((f.density, f.density * f.viscosity) for f in (a, b))
+    lower, upper = (fluid_props, second_props) if layer.above else (second_props, fluid_props)
+    ux = snapshot["fields"]["u"][..., 0]
+    y = snapshot["origin"][1] + snapshot["spacing"][1] * np.arange(ux.shape[1])
+    exact = layered_poiseuille_velocity(y, case.domain.size[1], layer.level, case.body_force[0],
+                                        lower, upper)
+    return relative_l2(ux.mean(axis=0), exact)
 
 
 def hydrostatic_errors(case, snapshot: dict) -> dict:
@@ -209,7 +238,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     check_every = solver.check_interval
     steady_every = to_steps(case.steady.interval) if case.steady else None
 
-    columns = SERIES_COLUMNS + (["front_x"] if case.analysis.dam_break else [])
+    columns = SERIES_COLUMNS + (["front_x"] if case.analysis.dam_break else []) + \
+        (["mass_fluid", "mass_second_fluid"] if case.second_fluid is not None else [])
     series = SeriesWriter(out / "series.csv", columns)
     history, profiles = [], []
     average_from = case.time.t_end - case.analysis.average_last - 1e-9 * case.time.t_end

@@ -57,3 +57,25 @@ def martin_moyce() -> tuple[np.ndarray, np.ndarray]:
     """Martin & Moyce (1952) Fig. 3 (n² = 2, a = 2.25 in): T = t sqrt(2g/a), Z = x_front / a."""
     header, table = _read_table("martin_moyce_1952.csv")
     return table[:, header.index("T")], table[:, header.index("Z")]
+
+
+def layered_poiseuille_velocity(y, height: float, interface: float, body_accel: float,
+                                lower: tuple[float, float], upper: tuple[float, float]):
+    """Two-layer channel flow between no-slip walls at y = 0 and y = H driven by a uniform
+    acceleration g along x (force per volume ρ_k g in each layer).
+
+    ``lower``/``upper`` are (density, dynamic viscosity) of the layers below/above y = h. In each
+    layer μ_k u'' = −ρ_k g; u and μ u' are continuous at y = h, u = 0 at both walls.
+    """
+    y = np.asarray(y, dtype=np.float64)
+    (r1, m1), (r2, m2) = lower, upper
+    h, H, g = interface, height, body_accel
+    # lower: u = -r1 g y²/(2 m1) + a1 y ; upper: u = -r2 g (y² - H²)/(2 m2) + a2 (y - H)
+    # continuity of u and of the shear stress m u' at y = h:
+    A = np.array([[h, -(h - H)], [m1, -m2]])
+    rhs = np.array([r1 * g * h**2 / (2 * m1) - r2 * g * (h**2 - H**2) / (2 * m2),
+                    r1 * g * h - r2 * g * h])
+    a1, a2 = np.linalg.solve(A, rhs)
+    low = -r1 * g * y**2 / (2 * m1) + a1 * y
+    up = -r2 * g * (y**2 - H**2) / (2 * m2) + a2 * (y - H)
+    return np.where(y <= h, low, up)

@@ -11,6 +11,7 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
+from .cgm_params import derive_colour_gradient
 from .schema import Case
 from .sph_params import derive_sph
 from .units import UnitError, derive
@@ -74,7 +75,12 @@ def case_from_dict(data: dict, overrides=(), source: str = "case") -> Case:
     except ValidationError as err:
         raise CaseError(_format_validation(source, err)) from None
     try:
-        derive(case) if case.method == "lbm" else derive_sph(case)
+        if case.method == "sph":
+            derive_sph(case)
+        elif case.second_fluid is not None:
+            derive_colour_gradient(case)
+        else:
+            derive(case)
     except UnitError as err:
         raise CaseError(f"{source}: key '{err.key}' = {err.value!r}: {err.allowed}"
                         + (f" — {err.hint}" if err.hint else "")) from None

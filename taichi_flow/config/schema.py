@@ -41,6 +41,45 @@ class Fluid(Strict):
     viscosity: float = Field(gt=0, description="kinematic viscosity, m^2/s")
 
 
+class Region(Strict):
+    """One part of the initial second-fluid region (the region is the union of its parts).
+
+    circle: ``centre``, ``radius``; box: ``lower``, ``upper`` corners; layer: everything below
+    (or, with ``above: true``, above) y = level + amplitude cos(2π x / wavelength).
+    """
+
+    shape: Literal["circle", "box", "layer"]
+    centre: Vector | None = None
+    radius: float | None = Field(None, gt=0, description="m")
+    lower: Vector | None = None
+    upper: Vector | None = None
+    level: float | None = Field(None, description="m")
+    amplitude: float = Field(0.0, description="m")
+    wavelength: float | None = Field(None, gt=0, description="m")
+    above: bool = False
+
+    @model_validator(mode="after")
+    def _keys_of_shape(self):
+        need = {"circle": ("centre", "radius"), "box": ("lower", "upper"),
+                "layer": ("level",)}[self.shape]
+        for key in need:
+            if getattr(self, key) is None:
+                raise ValueError(f"second_fluid.regions: shape '{self.shape}' needs '{key}'")
+        if self.shape == "box" and not all(a < b for a, b in zip(self.lower, self.upper,
+                                                                 strict=True)):
+            raise ValueError(f"second_fluid.regions: box lower {list(self.lower)} must be below "
+                             f"and left of upper {list(self.upper)}")
+        if self.shape == "layer" and self.amplitude != 0 and self.wavelength is None:
+            raise ValueError("second_fluid.regions: a layer with an amplitude needs 'wavelength'")
+        return self
+
+
+class SecondFluid(Fluid):
+    """The other phase of a two-phase case and where it starts."""
+
+    regions: list[Region] = Field(min_length=1)
+
+
 class Boundary(Strict):
     type: Literal["wall", "periodic", "velocity", "pressure", "open"]
     velocity: Vector | None = None  # wall: tangential wall speed; velocity: imposed u (m/s)
@@ -100,6 +139,29 @@ class Reference(Strict):
     length: float = Field(gt=0, description="m")
 
 
+class ColourGradient(Strict):
+    """Colour-gradient two-phase model (thesis §3.12.1, Tab. 4.1; spec seed-lbm §7)."""
+
+    beta: float = Field(0.99, gt=0, le=1.0, description="recolouring β (eq. 3.12.26)")
+    beta_reference_resolution: int | None = Field(None, ge=4, description=(
+        "scale β as β (N_ref/N)^(5/8) with N = lbm.resolution (thesis eq. 4.3.3; N_ref = 60)"))
+    alpha_light: float = Field(0.2, gt=0, lt=1, description="rest weight of the lighter fluid")
+    delta: float = Field(0.1, gt=0, lt=1, description="ψ half-width of the ω interpolation")
+    rate_ratio: float = Field(0.8, gt=0, le=1.5, description="λ: s_0..6 = λ ω_eff (eq. 3.12.17)")
+    galilean_correction: bool = Field(True, description=(
+        "Hermite-corrected equilibrium + source term (Ba 2016, eqs. 3.12.18–3.12.20)"))
+    q_rate: Literal["magic", "lambda"] = Field("magic", description=(
+        "rate of the q_x, q_y moments: 'magic' sets (1/ω − ½)(1/s_q − ½) = 3/16 so half-way "
+        "bounce-back walls sit exactly half-way for any τ (Ginzburg 2008); 'lambda' is the "
+        "thesis' λ ω_eff"))
+    energy_source: bool = Field(False, description=(
+        "include the e-moment term C_1 of the Ba source (eq. 3.12.19); measured to destabilise "
+        "density ratios ≥ 100 and to raise the Galilean error, so off by default"))
+    viscosity_law: Literal["measured", "thesis_literal"] = Field("measured", description=(
+        "measured: ω_k = 1/(ν_k/c_sk² + ½) (the law the equilibrium implies, spec A6); "
+        "thesis_literal: ω_k = 1/(3ν_k + ½)"))
+
+
 class LBM(Strict):
     resolution: int = Field(ge=4, le=65536, description="nodes across domain.size[1]")
     u_lattice: float | None = Field(None, gt=0, le=1.0)
@@ -111,6 +173,7 @@ class LBM(Strict):
     allow_high_mach: bool = False
     max_mach: float = Field(0.5, gt=0, le=2.0, description="instability stop threshold")
     check_interval: int = Field(500, ge=1, description="steps between stability checks")
+    colour_gradient: ColourGradient = ColourGradient()
 
     @model_validator(mode="after")
     def _one_of(self):
@@ -168,7 +231,7 @@ class Output(Strict):
     vtk: bool = True
     frames: bool = True
     movie: bool = True
-    frame_quantity: Literal["speed", "density", "pressure", "vorticity"] = "speed"
+    frame_quantity: Literal["speed", "density", "pressure", "vorticity", "phase"] = "speed"
     streamlines: bool = True
     fps: int = Field(12, ge=1, le=120)
 
@@ -192,6 +255,9 @@ class Analysis(Strict):
     poiseuille: bool = False
     hydrostatic: bool = False
     dam_break: DamBreak | None = None
+    laplace: bool = Field(False, description="static bubble: Δp against σ/R, spurious currents")
+    layered_poiseuille: bool = Field(False, description=(
+        "two fluids in layers between walls: u_x(y) against the two-layer analytic profile"))
 
 
 class Case(Strict):
@@ -201,6 +267,8 @@ class Case(Strict):
     backend: Backend = Backend()
     domain: Domain
     fluid: Fluid
+    second_fluid: SecondFluid | None = None
+    surface_tension: float = Field(0.0, ge=0, description="N/m between fluid and second_fluid")
     body_force: Vector = (0.0, 0.0)
     boundaries: Boundaries
     initial_velocity: Vector = (0.0, 0.0)
@@ -236,6 +304,25 @@ class Case(Strict):
                 if getattr(self.analysis, name):
                     raise ValueError(f"analysis.{name}: needs a free surface; implemented for "
                                      "method 'sph' only")
+        if self.second_fluid is not None:
+            if self.method == "sph":
+                raise ValueError("second_fluid: multiphase SPH is not implemented yet (issue 5); "
+                                 "two-phase cases run with method 'lbm'")
+            for side in SIDES:
+                bc = getattr(self.boundaries, side)
+                if bc.type != "periodic" and not (bc.type == "wall" and bc.velocity is None):
+                    raise ValueError(f"boundaries.{side}: two-phase LBM supports periodic sides "
+                                     "and fixed walls so far; moving walls and velocity/pressure "
+                                     "sides are not implemented for two fluids")
+            if self.lbm.bounce_back != "halfway":
+                raise ValueError("lbm.bounce_back: two-phase LBM uses 'halfway' bounce-back")
+            if self.analysis.ghia is not None or self.analysis.poiseuille:
+                raise ValueError("analysis: ghia/poiseuille are single-phase analyses; use "
+                                 "analysis.layered_poiseuille for two fluids")
+        elif self.surface_tension > 0:
+            raise ValueError("surface_tension: needs a second_fluid")
+        elif self.analysis.laplace or self.analysis.layered_poiseuille:
+            raise ValueError("analysis: laplace/layered_poiseuille need a second_fluid")
         if self.fluid_region is not None:
             (x0, y0), (x1, y1) = self.fluid_region
             lx, ly = self.domain.size

@@ -1,0 +1,405 @@
+"""Two-phase colour-gradient LBM solver (the thesis model, Tab. 4.1; spec seed-lbm §7).
+
+Per step (spec §7.0, A17), two parallel loops over the nodes:
+
+1. ``moments``: pull-stream both colours (half-way bounce-back at walls, modular wrap on periodic
+   axes), ρ_r, ρ_b, u = (Σ f e + F/2)/ρ with F = ρ g (Guo), ψ, the correction flux
+   Q = Σ_k (1.8 α_k − 0.8) ρ_k u; then the ghost ring: ψ extrapolated into wall nodes from their
+   fluid neighbours (eq. 3.12.27: neutral wetting), copies on periodic sides.
+2. ``collide``: pull again, S2I4 gradients of ψ and Q, colour-blind MRT collision (rates
+   λω_eff, ω_eff; eq. 3.12.17) on Σ_k m^{k,eq}, Ba source C (spec §7.5, C_7 corrected) and Guo
+   force in moment space, perturbation (surface tension), recolouring; the two colours are
+   written to the other population buffer (ping-pong, no copy kernel).
+
+The q-moment rate follows Ginzburg's "magic" Λ = 3/16 by default instead of the thesis' λω_eff:
+with λω_eff the heavy layer of the ratio-100 layered Poiseuille slips at the wall (profile L2
+0.076); with Λ = 3/16 it is 0.0033.
+
+The e-moment part C_1 of the Ba source is off unless ``energy_source`` is set: measured here, it
+makes the layered Poiseuille at density ratio 100 blow up after 3500 steps and the (1000, 1000)
+static bubble after 100, and raises the velocity error of a translating ratio-5 bubble from
+0.096 to 0.14 of the imposed speed (C_7 alone takes it from 0.97 to 0.096).
+
+Because the relaxation matrix is shared by both colours at a node, collision of the colour-blind
+sum is the thesis' per-colour collision summed (spec §7.4); recolouring needs only that sum.
+Optional physics is compiled only when the case has it: gravity, surface tension, the Galilean
+correction. Populations are SoA fields (9, NX + 2, NY + 2) with a ghost ring.
+"""
+
+
+import math
+
+import numpy as np
+import taichi as ti
+
+from .. import backend
+from ..config.cgm_params import derive_colour_gradient
+from ..config.schema import SIDES
+from . import colour, lattice
+from .gradient import gradient
+from .lattice import EX, EY, MINV, OPP, M
+from .recolouring import recoloured_red_i
+from .solver import padded_extents
+from .surface_tension import amplitude, perturbation_i
+
+
+def region_fraction(case, nx: int, ny: int, dx: float, samples: int = 4) -> np.ndarray:
+    """Volume fraction of ``second_fluid`` per node (nx, ny), by samples² sub-points per cell."""
+    offsets = (np.arange(samples) + 0.5) / samples
+    cx = (np.arange(nx)[:, None] + offsets[None, :]).ravel() * dx
+    cy = (np.arange(ny)[:, None] + offsets[None, :]).ravel() * dx
+    X, Y = np.meshgrid(cx, cy, indexing="ij")
+    inside = np.zeros_like(X, dtype=bool)
+    for r in case.second_fluid.regions:
+        if r.shape == "circle":
+            inside |= (X - r.centre[0]) ** 2 + (Y - r.centre[1]) ** 2 <= r.radius**2
+        elif r.shape == "box":
+            inside |= (X >= r.lower[0]) & (X <= r.upper[0]) & (Y >= r.lower[1]) & \
+                (Y <= r.upper[1])
+        else:
+            wave = r.amplitude * np.cos(2 * np.pi * X / r.wavelength) if r.amplitude else 0.0
+            inside |= (Y >= r.level + wave) if r.above else (Y <= r.level + wave)
+    return inside.reshape(nx, samples, ny, samples).mean(axis=(1, 3))
+
+
+MAGIC = 3.0 / 16.0
+
+
+class ColourGradientSolver:
+    """D2Q9 MRT colour-gradient solver for one two-phase :class:`Case` (backend.init first)."""
+
+    def __init__(self, case):
+        self.case = case
+        cg = case.lbm.colour_gradient
+        setup = self.setup = derive_colour_gradient(case)
+        self.units, self.nx, self.ny = setup.units, setup.nx, setup.ny
+        self.dt = self.units.dt
+        self.total_steps = setup.steps
+        self.check_interval = case.lbm.check_interval
+        self.mach_prescribed = setup.mach
+        self.time, self.steps = 0.0, 0
+        real = backend.real()
+        self.np_real = backend.numpy_real()
+        nx, ny = self.nx, self.ny
+        NX, NY = nx + 2, ny + 2
+        NXP, NYP = padded_extents(NX, NY, np.dtype(self.np_real).itemsize)
+        periodic_x = case.boundaries.left.type == "periodic"
+        periodic_y = case.boundaries.bottom.type == "periodic"
+        self.periodic = (periodic_x, periodic_y)
+
+        rho_r0, rho_b0 = setup.rho0
+        alpha_r, alpha_b = setup.alpha
+        phi_r, phi_b = colour.rest_weights_phi(alpha_r), colour.rest_weights_phi(alpha_b)
+        omega_r, omega_b = setup.omega
+        delta, lam = cg.delta, cg.rate_ratio
+        hermite = cg.galilean_correction
+        energy_source = hermite and cg.energy_source
+        magic_q = cg.q_rate == "magic"
+        q_r, q_b = colour.correction_flux_factor(alpha_r), colour.correction_flux_factor(alpha_b)
+        gx, gy = setup.gravity
+        has_gravity = gx != 0.0 or gy != 0.0
+        sigma = setup.sigma
+        has_tension = sigma > 0.0
+        beta = setup.beta
+        conserved = lattice.CONSERVED_MOMENTS
+
+        self.f = [[ti.field(real, shape=(9, NXP, NYP)) for _ in range(2)] for _ in range(2)]
+        self._cur = 0
+        names = ("rho_r", "rho_b", "ux", "uy", "psi") + (("qx", "qy") if hermite else ())
+        self.fields = {n: ti.field(real, shape=(NXP, NYP)) for n in names}
+        self.solid = ti.field(ti.i8, shape=(NXP, NYP))
+        rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
+        qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
+        solid = self.solid
+
+        @ti.func
+        def wrap(x, y):
+            if ti.static(periodic_x):
+                x = (x - 1 + nx) % nx + 1
+            if ti.static(periodic_y):
+                y = (y - 1 + ny) % ny + 1
+            return x, y
+
+        @ti.func
+        def pull(src: ti.template(), x, y):
+            """Post-streaming populations of fluid node (x, y); half-way bounce-back at solids."""
+            f = ti.Vector([0.0] * 9, dt=real)
+            for i in ti.static(range(9)):
+                sx, sy = wrap(x - EX[i], y - EY[i])
+                f[i] = src[i, sx, sy]
+                if ti.static(i != 0):
+                    if solid[sx, sy] != 0:
+                        f[i] = src[OPP[i], x, y]
+            return f
+
+        @ti.func
+        def macroscopic(fr, fb):
+            rr, rb = fr.sum(), fb.sum()
+            f = fr + fb
+            rho = rr + rb
+            jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8]
+            jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8]
+            if ti.static(has_gravity):
+                jx += 0.5 * rho * gx
+                jy += 0.5 * rho * gy
+            return rr, rb, jx / rho, jy / rho
+
+        @ti.kernel
+        def moments(src_r: ti.template(), src_b: ti.template()):
+            for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
+                rr, rb, ux, uy = macroscopic(pull(src_r, x, y), pull(src_b, x, y))
+                rho_r_f[x, y] = rr
+                rho_b_f[x, y] = rb
+                ux_f[x, y] = ux
+                uy_f[x, y] = uy
+                psi_f[x, y] = colour.colour_field(rr, rb, rho_r0, rho_b0)
+                if ti.static(hermite):
+                    qf = q_r * rr + q_b * rb
+                    qx_f[x, y] = qf * ux
+                    qy_f[x, y] = qf * uy
+            for k in range(2 * (NX + NY)):  # ghost ring
+                x, y = 0, 0
+                if k < NX:
+                    x, y = k, 0
+                elif k < 2 * NX:
+                    x, y = k - NX, NY - 1
+                elif k < 2 * NX + NY:
+                    x, y = 0, k - 2 * NX
+                else:
+                    x, y = NX - 1, k - 2 * NX - NY
+                if solid[x, y] != 0:
+                    # eq. 3.12.27: w-weighted mean of the fluid neighbours (neutral wetting)
+                    num, den = 0.0, 0.0
+                    for i in ti.static(range(1, 9)):
+                        ax, ay = x + EX[i], y + EY[i]
+                        if 1 <= ax <= nx and 1 <= ay <= ny:
+                            num += lattice.W[i] * psi_f[ax, ay]
+                            den += lattice.W[i]
+                        elif 0 <= ax < NX and 0 <= ay < NY:
+                            sx, sy = wrap(ax, ay)
+                            if solid[sx, sy] == 0:
+                                num += lattice.W[i] * psi_f[sx, sy]
+                                den += lattice.W[i]
+                    psi_f[x, y] = ti.select(den > 0, num / ti.max(den, 1e-30), 0.0)
+                    if ti.static(hermite):
+                        qx_f[x, y] = 0.0
+                        qy_f[x, y] = 0.0
+                else:
+                    sx, sy = wrap(x, y)
+                    psi_f[x, y] = psi_f[sx, sy]
+                    if ti.static(hermite):
+                        qx_f[x, y] = qx_f[sx, sy]
+                        qy_f[x, y] = qy_f[sx, sy]
+
+        @ti.kernel
+        def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
+                    dst_b: ti.template()):
+            for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
+                f = pull(src_r, x, y) + pull(src_b, x, y)
+                rr, rb = rho_r_f[x, y], rho_b_f[x, y]
+                ux, uy = ux_f[x, y], uy_f[x, y]
+                rho = rr + rb
+                psi = psi_f[x, y]
+                omega = colour.interface_omega(psi, omega_r, omega_b, delta, ti.select)
+                s_kin = lam * omega
+                s_q = s_kin
+                if ti.static(magic_q):  # Λ = (1/ω − ½)(1/s_q − ½) = 3/16
+                    s_q = 1.0 / (0.5 + MAGIC / (1.0 / omega - 0.5))
+                s = (1.0, s_kin, s_kin, 1.0, s_q, 1.0, s_q, omega, omega)
+                mr = colour.equilibrium_moments(rr, alpha_r, ux, uy, hermite)
+                mb = colour.equilibrium_moments(rb, alpha_b, ux, uy, hermite)
+                source = [0.0] * 9
+                if ti.static(hermite):
+                    dqx, _ = gradient(qx_f, x, y)
+                    _, dqy = gradient(qy_f, x, y)
+                    if ti.static(energy_source):
+                        source[1] = 3.0 * (1.0 - 0.5 * s_kin) * (dqx + dqy)
+                    source[7] = (1.0 - 0.5 * omega) * (dqx - dqy)
+                m_force = [0.0] * 9
+                if ti.static(has_gravity):
+                    fx, fy = rho * gx, rho * gy
+                    fu = fx * ux + fy * uy
+                    for k, v in ti.static(enumerate(
+                            (0.0, 6.0 * fu, -6.0 * fu, fx, -fx, fy, -fy,
+                             2.0 * (ux * fx - uy * fy), ux * fy + uy * fx))):
+                        m_force[k] = v
+                delta_m = [0.0] * 9
+                for k in ti.static(range(9)):
+                    if ti.static(k in conserved):
+                        if ti.static(has_gravity):
+                            delta_m[k] = m_force[k]
+                    else:
+                        m = 0.0
+                        for i in ti.static(range(9)):
+                            if ti.static(M[k][i] != 0):
+                                m += M[k][i] * f[i]
+                        delta_m[k] = -s[k] * (m - mr[k] - mb[k])
+                        if ti.static(has_gravity):
+                            delta_m[k] += (1.0 - 0.5 * s[k]) * m_force[k]
+                        if ti.static((energy_source and k == 1) or (hermite and k == 7)):
+                            delta_m[k] += source[k]
+                for i in ti.static(range(9)):
+                    for k in ti.static(range(9)):
+                        if ti.static(MINV[i][k] != 0 and (has_gravity or k not in conserved)):
+                            f[i] += MINV[i][k] * delta_m[k]
+                cx, cy = gradient(psi_f, x, y)
+                cn = ti.sqrt(cx * cx + cy * cy)
+                if ti.static(has_tension):
+                    a = amplitude(sigma, omega)
+                    for i in ti.static(range(9)):
+                        f[i] += perturbation_i(i, cx, cy, cn, a)
+                for i in ti.static(range(9)):
+                    red = recoloured_red_i(i, f[i], rr, rb, cx, cy, cn, beta, phi_r, phi_b)
+                    dst_r[i, x, y] = red
+                    dst_b[i, x, y] = f[i] - red
+
+        @ti.kernel
+        def initialise(dst_r: ti.template(), dst_b: ti.template(), rr: ti.types.ndarray(),
+                       rb: ti.types.ndarray(), ux: real, uy: real):
+            for x, y in ti.ndrange(nx, ny):
+                for i in ti.static(range(9)):
+                    dst_r[i, x + 1, y + 1] = colour.equilibrium_i(i, rr[x, y], alpha_r, ux, uy,
+                                                                  hermite)
+                    dst_b[i, x + 1, y + 1] = colour.equilibrium_i(i, rb[x, y], alpha_b, ux, uy,
+                                                                  hermite)
+
+        self._moments, self._collide = moments, collide
+        mask = np.zeros((NXP, NYP), dtype=np.int8)
+        for side, sl in (("left", np.s_[0, :NY]), ("right", np.s_[NX - 1, :NY]),
+                         ("bottom", np.s_[:NX, 0]), ("top", np.s_[:NX, NY - 1])):
+            if getattr(case.boundaries, side).type == "wall":
+                mask[sl] = 1
+        self.solid.from_numpy(mask)
+        x_second = region_fraction(case, nx, ny, self.units.dx)
+        x_red = 1.0 - x_second if setup.red_is_fluid else x_second
+        ux0, uy0 = (self.units.velocity_to_lattice(v) for v in case.initial_velocity)
+        initialise(self.f[0][self._cur], self.f[1][self._cur],
+                   np.ascontiguousarray(x_red * rho_r0, dtype=self.np_real),
+                   np.ascontiguousarray((1.0 - x_red) * rho_b0, dtype=self.np_real), ux0, uy0)
+        self._update_moments()
+        self._fields_cache = None
+
+    def _pair(self, which: int):
+        return self.f[0][which], self.f[1][which]
+
+    def _update_moments(self) -> None:
+        self._moments(*self._pair(self._cur))
+
+    # -- stepping ------------------------------------------------------------------------
+    def step(self, n: int = 1) -> None:
+        """Advance n steps; macroscopic fields match the populations afterwards."""
+        for _ in range(n):
+            self._collide(*self._pair(self._cur), *self._pair(1 - self._cur))
+            self._cur = 1 - self._cur
+            self._moments(*self._pair(self._cur))
+        self.steps += n
+        self.time = self.steps * self.dt
+
+    def populations(self) -> tuple[np.ndarray, np.ndarray]:
+        """Post-collision (red, blue) populations of the fluid nodes, shape (9, nx, ny)."""
+        crop = np.s_[:, 1:self.nx + 1, 1:self.ny + 1]
+        return tuple(f.to_numpy()[crop].astype(np.float64) for f in self._pair(self._cur))
+
+    def set_populations(self, fr: np.ndarray, fb: np.ndarray) -> None:
+        for field, arr in zip(self._pair(self._cur), (fr, fb), strict=True):
+            full = field.to_numpy()
+            full[:, 1:self.nx + 1, 1:self.ny + 1] = arr
+            field.from_numpy(full.astype(self.np_real))
+        self._update_moments()
+        self._fields_cache = None
+
+    # -- outputs -------------------------------------------------------------------------
+    def lattice_fields(self) -> dict:
+        """ρ_r, ρ_b, ρ, u, ψ and p (lattice units) on the fluid nodes, float64, cached per step."""
+        if self._fields_cache is None or self._fields_cache[0] != self.steps:
+            crop = np.s_[1:self.nx + 1, 1:self.ny + 1]
+            out = {n: self.fields[n].to_numpy()[crop].astype(np.float64)
+                   for n in ("rho_r", "rho_b", "ux", "uy", "psi")}
+            out["rho"] = out["rho_r"] + out["rho_b"]
+            cs2r, cs2b = self.setup.cs2
+            out["p"] = out["rho_r"] * cs2r + out["rho_b"] * cs2b
+            self._fields_cache = (self.steps, out)
+        return self._fields_cache[1]
+
+    def steady_fields(self) -> dict:
+        lf = self.lattice_fields()
+        return {"rho": lf["rho"], "ux": lf["ux"], "uy": lf["uy"]}
+
+    @property
+    def work_per_step(self) -> int:
+        return self.nx * self.ny
+
+    def fluid_fraction(self) -> np.ndarray:
+        """Volume fraction of the case's ``fluid`` per node (1 there, 0 in ``second_fluid``)."""
+        lf = self.lattice_fields()
+        r0, b0 = self.setup.rho0
+        a, b = lf["rho_r"] / r0, lf["rho_b"] / b0
+        red = a / (a + b)
+        return red if self.setup.red_is_fluid else 1.0 - red
+
+    def snapshot(self) -> dict:
+        """Grid snapshot in SI units: ρ, gauge p, u and ``phase`` = volume fraction of fluid."""
+        lf = self.lattice_fields()
+        u = self.units
+        scale = u.rho0 * u.velocity_scale**2
+        vel = np.stack([lf["ux"], lf["uy"]], axis=-1) * u.velocity_scale
+        return {"kind": "grid", "time": self.time, "step": self.steps,
+                "origin": (0.5 * u.dx, 0.5 * u.dx), "spacing": (u.dx, u.dx),
+                "fields": {"rho": lf["rho"] * u.rho0,
+                           "p": (lf["p"] - self.setup.pressure0) * scale, "u": vel,
+                           "phase": self.fluid_fraction()}}
+
+    def diagnostics(self) -> dict:
+        lf = self.lattice_fields()
+        u = self.units
+        speed2 = lf["ux"] ** 2 + lf["uy"] ** 2
+        finite = bool(np.isfinite(lf["rho"]).all() and np.isfinite(speed2).all())
+        umax = float(np.sqrt(speed2.max())) if finite else math.inf
+        mass_r, mass_b = float(lf["rho_r"].sum()), float(lf["rho_b"].sum())
+        mass_fluid, mass_second = (mass_r, mass_b) if self.setup.red_is_fluid else \
+            (mass_b, mass_r)
+        return {"time": self.time, "step": self.steps, "mass": mass_r + mass_b,
+                "mass_fluid": mass_fluid, "mass_second_fluid": mass_second,
+                "kinetic_energy": float(0.5 * u.rho0 * (lf["rho"] * speed2).sum()
+                                        * u.velocity_scale**2 * u.dx**2),
+                "max_speed": umax * u.velocity_scale,
+                "mach": umax / math.sqrt(min(self.setup.cs2)),
+                "min_density": float(min(lf["rho_r"].min(), lf["rho_b"].min()))
+                if finite else math.nan, "finite": finite}
+
+    def stability_problem(self) -> str | None:
+        lf = self.lattice_fields()
+        where = f"step {self.steps} (t = {self.time:.6g} s)"
+        tau = self.setup.tau
+        knobs = (f"τ_heavy = {tau[0]:.4g}, τ_light = {tau[1]:.4g}; raise lbm.resolution, lower "
+                 "lbm.u_lattice or the density/viscosity ratio")
+        dx = self.units.dx
+        for name in ("rho_r", "rho_b", "ux", "uy"):
+            bad = ~np.isfinite(lf[name])
+            if bad.any():
+                i, j = np.argwhere(bad)[0]
+                return (f"{name} is NaN/Inf at {where}, first at node ({i}, {j}) (x = "
+                        f"{(i + 0.5) * dx:.4g} m, y = {(j + 0.5) * dx:.4g} m); {knobs}")
+        rho_min = lf["rho"].min()
+        if rho_min <= 0:
+            i, j = np.unravel_index(np.argmin(lf["rho"]), lf["rho"].shape)
+            return f"negative density {rho_min:.4g} at node ({i}, {j}) at {where}; {knobs}"
+        mach = np.sqrt(lf["ux"] ** 2 + lf["uy"] ** 2) / math.sqrt(min(self.setup.cs2))
+        if mach.max() > self.case.lbm.max_mach:
+            i, j = np.unravel_index(np.argmax(mach), mach.shape)
+            return (f"Mach {mach.max():.3f} (heavy-phase sound speed) > lbm.max_mach = "
+                    f"{self.case.lbm.max_mach} at node ({i}, {j}) at {where}; {knobs}")
+        return None
+
+    def describe(self) -> dict:
+        s = self.setup
+        return {"model": "colour_gradient", "nx": self.nx, "ny": self.ny, "dx": self.units.dx,
+                "dt": self.units.dt, "density_ratio": s.rho0[0] / s.rho0[1],
+                "heavy": "fluid" if s.red_is_fluid else "second_fluid",
+                "alpha": list(s.alpha), "cs2": list(s.cs2), "tau": list(s.tau),
+                "sigma_lattice": s.sigma, "beta": s.beta,
+                "gravity_lattice": list(s.gravity),
+                **self.case.lbm.colour_gradient.model_dump(),
+                "periodic": list(self.periodic),
+                "walls": [side for side in SIDES
+                          if getattr(self.case.boundaries, side).type == "wall"]}

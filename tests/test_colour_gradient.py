@@ -1,0 +1,267 @@
+"""Colour-gradient two-phase LBM: operator invariants (spec seed-lbm §10 hooks 1, 2, 3, 6)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from taichi_flow.config import case_from_dict
+from taichi_flow.config.cgm_params import derive_colour_gradient, rest_weights
+from taichi_flow.lbm import colour, lattice
+from taichi_flow.lbm.gradient import gradient_numpy
+from taichi_flow.lbm.recolouring import recoloured_red_i
+from taichi_flow.lbm.surface_tension import perturbation_i
+from taichi_flow.lbm.two_phase import ColourGradientSolver
+
+E = np.array(lattice.E, dtype=np.float64)
+RNG = np.random.default_rng(7)
+
+BUBBLE = {
+    "name": "bubble-test", "method": "lbm",
+    "domain": {"size": [1.0, 1.0]},
+    "fluid": {"density": 5.0, "viscosity": 0.09095},
+    "second_fluid": {"density": 1.0, "viscosity": 0.2274,
+                     "regions": [{"shape": "circle", "centre": [0.5, 0.5], "radius": 0.25}]},
+    "surface_tension": 1.88,
+    "boundaries": {s: {"type": "periodic"} for s in ("left", "right", "bottom", "top")},
+    "time": {"t_end": 0.01},
+    "reference": {"velocity": 0.01, "length": 0.33},
+    "lbm": {"resolution": 32, "tau": 1.5},
+    "output": {"interval": 0.01},
+}
+
+
+def bubble_case(*overrides, **sections):
+    data = {**BUBBLE, **sections}
+    return case_from_dict(data, list(overrides))
+
+
+@pytest.mark.parametrize("alpha", [0.2, 4 / 9, 0.84, 0.9992])
+def test_rest_weights_sum_to_one_and_give_isotropic_pressure(alpha):
+    phi = np.array(colour.rest_weights_phi(alpha))
+    assert phi.sum() == pytest.approx(1.0, abs=1e-15)
+    second = np.einsum("i,ia,ib->ab", phi, E, E)
+    np.testing.assert_allclose(second, colour.sound_speed2(alpha) * np.eye(2), atol=1e-15)
+
+
+@pytest.mark.parametrize("gamma", [1.0, 1.8, 5.0, 1000.0])
+def test_rest_weights_balance_the_pressure_of_the_two_phases(gamma):
+    a_r, a_b = rest_weights(gamma, 0.2)
+    assert gamma * colour.sound_speed2(a_r) == pytest.approx(colour.sound_speed2(a_b), rel=1e-12)
+    assert 0 < a_b <= a_r < 1
+
+
+def _feq(rho, alpha, ux, uy, hermite):
+    return np.array([colour.equilibrium_i(i, rho, alpha, ux, uy, hermite) for i in range(9)])
+
+
+@pytest.mark.parametrize("hermite", [False, True])
+@pytest.mark.parametrize("alpha", [0.2, 4 / 9, 0.84])
+def test_equilibrium_moments_equal_m_times_feq(alpha, hermite):
+    rho, ux, uy = 1.7, 0.031, -0.047
+    f = _feq(rho, alpha, ux, uy, hermite)
+    np.testing.assert_allclose(lattice.matrix() @ f,
+                               colour.equilibrium_moments(rho, alpha, ux, uy, hermite),
+                               atol=1e-14)
+    assert f.sum() == pytest.approx(rho, rel=1e-14)
+    np.testing.assert_allclose(E.T @ f, [rho * ux, rho * uy], atol=1e-15)
+    # third moment Q_xxy: c_s² ρ u_y with the Hermite correction, ρ u_y / 3 without
+    qxxy = (E[:, 0] ** 2 * E[:, 1]) @ f
+    expected = (colour.sound_speed2(alpha) if hermite else 1 / 3) * rho * uy
+    assert qxxy == pytest.approx(expected, rel=1e-12)
+
+
+def test_equilibrium_is_standard_d2q9_at_alpha_four_ninths():
+    f = _feq(1.3, 4 / 9, 0.05, 0.02, True)
+    np.testing.assert_allclose(f, lattice.equilibrium(1.3, 0.05, 0.02), atol=1e-15)
+
+
+def test_interface_viscosity_is_continuous_and_bounded():
+    psi = np.linspace(-1, 1, 20001)
+    om = colour.interface_omega(psi, 1.6, 0.7, 0.1, np.where)
+    assert om[0] == 0.7 and om[-1] == 1.6
+    slope = np.diff(om) / np.diff(psi)
+    assert np.abs(slope).max() < 13.0  # no jump: bounded slope, 2(ω_r − χ)/δ = 12.5 at ψ = 0
+    near_edges = np.abs(np.abs(psi[1:]) - 0.1) < 1e-3
+    assert np.abs(slope[near_edges]).max() < 0.3  # C¹: slope → 0 at ψ = ±δ
+    assert om.min() >= 0.7 - 1e-12 and om.max() <= 1.6 + 1e-12
+    chi = 2 * 1.6 * 0.7 / 2.3
+    assert colour.interface_omega(0.0, 1.6, 0.7, 0.1, np.where) == pytest.approx(chi)
+
+
+def test_perturbation_conserves_mass_and_momentum():
+    for _ in range(20):
+        fx, fy = RNG.normal(size=2)
+        fn = math.hypot(fx, fy)
+        d = np.array([perturbation_i(i, fx, fy, fn, 0.37) for i in range(9)])
+        assert abs(d.sum()) < 1e-15
+        np.testing.assert_allclose(E.T @ d, 0.0, atol=1e-15)
+        assert np.abs(d).max() > 1e-3  # it does act
+    zero = [perturbation_i(i, 0.0, 0.0, 0.0, 0.37) for i in range(9)]
+    assert max(abs(z) for z in zero) == 0.0
+
+
+def test_recolouring_keeps_each_colour_mass_and_the_sum():
+    a_r, a_b = rest_weights(5.0, 0.2)
+    phi_r, phi_b = colour.rest_weights_phi(a_r), colour.rest_weights_phi(a_b)
+    for _ in range(20):
+        rr, rb = RNG.uniform(0.1, 5.0), RNG.uniform(0.1, 1.0)
+        f = _feq(rr, a_r, 0.01, 0.02, True) + _feq(rb, a_b, 0.01, 0.02, True)
+        f += RNG.normal(scale=1e-3, size=9) * (1 - np.eye(9)[0])  # non-equilibrium part
+        f[0] -= f.sum() - rr - rb  # keep Σ f = ρ_r + ρ_b
+        fx, fy = RNG.normal(size=2)
+        red = np.array([recoloured_red_i(i, f[i], rr, rb, fx, fy, math.hypot(fx, fy), 0.99,
+                                         phi_r, phi_b) for i in range(9)])
+        assert red.sum() == pytest.approx(rr, rel=1e-13)
+        assert (f - red).sum() == pytest.approx(rb, rel=1e-13)
+        # red momentum moves along F (phase separation), the total is untouched
+        assert (E.T @ (red - rr / (rr + rb) * f)) @ [fx, fy] > 0
+
+
+def test_s2i4_gradient_is_exact_on_linear_fields_and_isotropic():
+    n = 32
+    x, y = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    gx, gy = gradient_numpy(0.3 * x - 0.7 * y)
+    np.testing.assert_allclose(gx[1:-1, 1:-1], 0.3, atol=1e-13)
+    np.testing.assert_allclose(gy[1:-1, 1:-1], -0.7, atol=1e-13)
+    # plane waves of one wavelength along different directions: the magnitude error is the same
+    k = 2 * np.pi / 64
+    errors = []
+    for theta in np.linspace(0, np.pi / 4, 5):
+        kx, ky = k * np.cos(theta), k * np.sin(theta)
+        # evaluate the stencil analytically: Σ ξ_i e_i exp(i k·e_i) = i ∇̃
+        sym = sum(colour_xi * np.array(e) * np.sin(kx * e[0] + ky * e[1])
+                  for colour_xi, e in zip(_xi(), lattice.E, strict=True))
+        errors.append(np.linalg.norm(sym) / k - 1.0)
+    errors = np.array(errors)
+    assert np.abs(errors).max() < 2e-3  # second order, small
+    assert np.ptp(errors) < 1e-6  # isotropic to fourth order: same error in every direction
+
+
+def _xi():
+    from taichi_flow.lbm.gradient import XI
+
+    return XI
+
+
+def test_case_keys_and_parameters():
+    case = bubble_case()
+    s = derive_colour_gradient(case)
+    assert s.red_is_fluid and s.rho0 == (5.0, 1.0)
+    assert s.alpha[0] == pytest.approx(0.84) and s.cs2[0] == pytest.approx(0.096)
+    assert s.tau[0] == pytest.approx(1.5)
+    # measured viscosity law: μ = p0 (τ − ½) in both phases, so the μ ratio is (τ_h−½)/(τ_l−½)
+    assert (s.tau[0] - 0.5) / (s.tau[1] - 0.5) == pytest.approx(5 * 0.09095 / 0.2274, rel=1e-9)
+    literal = derive_colour_gradient(bubble_case("lbm.colour_gradient.viscosity_law="
+                                                 "thesis_literal"))
+    assert literal.tau[0] == pytest.approx(1.5)
+    assert (literal.tau[1] - 0.5) / (literal.tau[0] - 0.5) == pytest.approx(0.2274 / 0.09095)
+
+
+def test_solver_conserves_each_colour_mass_and_momentum(f64):
+    solver = ColourGradientSolver(bubble_case(initial_velocity=[0.002, 0.001]))
+    d0 = solver.diagnostics()
+    lf = solver.lattice_fields()
+    p0 = np.array([(lf["rho"] * lf["ux"]).sum(), (lf["rho"] * lf["uy"]).sum()])
+    solver.step(60)
+    d1 = solver.diagnostics()
+    assert d1["mass_fluid"] == pytest.approx(d0["mass_fluid"], rel=1e-12)
+    assert d1["mass_second_fluid"] == pytest.approx(d0["mass_second_fluid"], rel=1e-12)
+    lf = solver.lattice_fields()
+    p1 = np.array([(lf["rho"] * lf["ux"]).sum(), (lf["rho"] * lf["uy"]).sum()])
+    np.testing.assert_allclose(p1, p0, rtol=1e-10)
+
+
+def _translated_bubble(galilean_correction: str):
+    """Bubble (density ratio 5) in a periodic box moving at u_lattice = 0.02 for 0.25 s."""
+    case = bubble_case("lbm.colour_gradient.galilean_correction=" + galilean_correction,
+                       initial_velocity=[0.6, 0.0], surface_tension=0.188,
+                       reference={"velocity": 0.6, "length": 0.33},
+                       lbm={"resolution": 32, "u_lattice": 0.02})
+    solver = ColourGradientSolver(case)
+
+    def centroid():
+        second = 1.0 - solver.fluid_fraction()
+        ang = 2 * np.pi * (np.arange(second.shape[0]) + 0.5) / second.shape[0]
+        m = second.sum(axis=1)  # periodic centroid along x
+        return (np.angle((m * np.exp(1j * ang)).sum()) % (2 * np.pi)) / (2 * np.pi)
+
+    x0 = centroid()
+    steps = int(0.25 / solver.dt)
+    solver.step(steps)
+    lf = solver.lattice_fields()
+    error = np.hypot(lf["ux"] - 0.02, lf["uy"]).max() / 0.02
+    return (centroid() - x0) % 1.0, 0.6 * steps * solver.dt, error
+
+
+def test_bubble_translates_with_the_flow_galilean_invariance(f64):
+    """A bubble in a uniformly moving periodic box moves with the box; the Ba (2016) correction
+    cuts the velocity error at the interface (measured: 0.17 with, 1.1 without)."""
+    moved, expected, error = _translated_bubble("true")
+    assert moved == pytest.approx(expected, rel=0.02)
+    assert error < 0.25
+    _, _, error_uncorrected = _translated_bubble("false")
+    assert error_uncorrected > 3 * error
+
+
+@pytest.mark.parametrize("alpha_case", [("1.0", 4 / 9), ("5.0", 0.2)])
+def test_shear_wave_decays_with_the_measured_viscosity_law(f64, alpha_case):
+    """Decaying shear wave in one pure phase: ν = c_s²(τ − ½) with the Hermite equilibrium."""
+    density, alpha_light = alpha_case
+    case = bubble_case(
+        "lbm.colour_gradient.alpha_light=" + str(alpha_light),
+        fluid={"density": float(density), "viscosity": 0.01},
+        second_fluid={"density": 1.0, "viscosity": 0.01,
+                      "regions": [{"shape": "layer", "level": -1.0}]},
+        surface_tension=0.0, lbm={"resolution": 32, "tau": 0.8})
+    solver = ColourGradientSolver(case)
+    n = solver.nx
+    y = np.arange(n) + 0.5
+    amp = 1e-3
+    ux = amp * np.sin(2 * np.pi * y / n)[None, :] * np.ones((n, 1))
+    rho_r0 = solver.setup.rho0[0]
+    a_r, a_b = solver.setup.alpha
+    fr = np.array([colour.equilibrium_i(i, rho_r0, a_r, ux, 0.0, True) for i in range(9)])
+    fb = np.zeros_like(fr)
+    solver.set_populations(fr, fb)
+    steps = 200
+    solver.step(steps)
+    got = solver.lattice_fields()["ux"].mean(axis=0)
+    decay = np.sum(got * np.sin(2 * np.pi * y / n)) / np.sum(np.sin(2 * np.pi * y / n) ** 2)
+    k = 2 * np.pi / n
+    nu = -np.log(decay / amp) / (k * k * steps)
+    expected = solver.setup.cs2[0] * (solver.setup.tau[0] - 0.5)
+    assert nu == pytest.approx(expected, rel=0.01)
+
+
+def _run_case(name, tmp_path, *overrides):
+    from taichi_flow.config import load_case
+    from taichi_flow.simulation import run
+
+    case = load_case(f"cases/{name}.yaml", list(overrides) + ["output.frames=false",
+                                                              "output.vtk=false"])
+    return run(case, tmp_path / name, progress=False).summary
+
+
+def test_layered_poiseuille_density_ratio_5(tmp_path):
+    """Two-layer channel flow, ρ ratio 5, μ ratio 2 (measured L2 0.00098 at 50 nodes)."""
+    summary = _run_case("layered-poiseuille-lbm", tmp_path)
+    assert summary["metrics"]["profile_l2"] < 0.02
+    d = summary["diagnostics"]
+    assert d["mass_fluid"] > 0 and d["mass_second_fluid"] > 0
+
+
+def test_static_bubble_laplace_law_60(tmp_path):
+    """Square bubble → circle at 60² (1, 1): Δp within 3 % of σ/R (measured 1.6 %)."""
+    summary = _run_case("static-bubble-1-1-lbm", tmp_path)
+    m = summary["metrics"]
+    assert m["laplace_rel_error"] < 0.03
+    assert m["bubble_radius"] == pytest.approx(0.33 / math.sqrt(math.pi), rel=0.02)
+    assert m["spurious_capillary_number"] < 0.01
+
+
+@pytest.mark.validation
+def test_layered_poiseuille_density_ratio_100(tmp_path):
+    """ρ ratio 100, μ ratio 10: L2 ≤ 2 % (measured 0.0033; 0.076 with the thesis' s_q = λω)."""
+    summary = _run_case("layered-poiseuille-100-10-lbm", tmp_path)
+    assert summary["metrics"]["profile_l2"] < 0.02
