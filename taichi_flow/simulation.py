@@ -16,13 +16,16 @@ from pathlib import Path
 import numpy as np
 
 from . import backend
-from .analysis.bubbles import laplace_errors
+from .analysis.bubbles import contact_angle_from_droplet, laplace_errors
 from .analysis.metrics import ghia_errors, ghia_profiles, relative_l2
 from .analysis.particles import shepard_sample
 from .analysis.references import layered_poiseuille_velocity, martin_moyce, poiseuille_velocity
+from .analysis.slugs import SlugMonitor
 from .config.loading import case_to_yaml
 
 SERIES_COLUMNS = ["time", "step", "mass", "kinetic_energy", "max_speed", "mach", "steady_change"]
+SLUG_COLUMNS = ["holdup_mean", "holdup_probe", "n_light_regions", "n_slugs", "slug_length_mean",
+                "u_mixture", "u_gas", "u_liquid", "dp_over_p0", "regime"]
 
 
 class RunDirectoryError(RuntimeError):
@@ -67,7 +70,8 @@ def prepare_directory(out: Path, overwrite: bool) -> Path:
 
 
 def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
-                 rate: float | None = None, profiles: list[dict] | None = None) -> dict:
+                 rate: float | None = None, profiles: list[dict] | None = None,
+                 slugs: SlugMonitor | None = None) -> dict:
     """Every metric the case defines, from the final snapshot, the diagnostics history (one row
     per output) and the Ghia profiles of the averaging window; same names for both methods."""
     metrics = {}
@@ -88,6 +92,11 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
                                       case.fluid.density))
     if case.analysis.layered_poiseuille:
         metrics["profile_l2"] = layered_poiseuille_error(case, snapshot)
+    if slugs is not None:
+        metrics.update(slugs.metrics(history))
+    if case.analysis.contact_angle is not None:
+        metrics.update(contact_angle_from_droplet(snapshot, case.analysis.contact_angle.wall,
+                                                  case.domain.size))
     if case.analysis.dam_break is not None:
         metrics.update(dam_break_errors(case, history))
     if case.method == "sph":
@@ -239,7 +248,11 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     steady_every = to_steps(case.steady.interval) if case.steady else None
 
     columns = SERIES_COLUMNS + (["front_x"] if case.analysis.dam_break else []) + \
-        (["mass_fluid", "mass_second_fluid"] if case.second_fluid is not None else [])
+        (["mass_fluid", "mass_second_fluid"] if case.second_fluid is not None else []) + \
+        (SLUG_COLUMNS if case.analysis.slugs else [])
+    slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
+        else None
+    sample_every = to_steps(slugs.sample_interval) if slugs is not None else None
     series = SeriesWriter(out / "series.csv", columns)
     history, profiles = [], []
     average_from = case.time.t_end - case.analysis.average_last - 1e-9 * case.time.t_end
@@ -257,8 +270,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     def record():
         diag = solver.diagnostics()
         history.append(diag)
-        series.append({**diag, "steady_change": steady_change})
         snap = solver.snapshot()
+        extra = slugs.row(snap) if slugs is not None else {}
+        series.append({**diag, **extra, "steady_change": steady_change})
         if case.analysis.ghia is not None and case.analysis.average_last > 0 and \
                 snap["time"] >= average_from:
             profiles.append(ghia_profiles(snap, case.analysis.ghia.re, case.reference.velocity,
@@ -278,6 +292,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                        (solver.steps // check_every + 1) * check_every]
             if steady_every:
                 targets.append((solver.steps // steady_every + 1) * steady_every)
+            if sample_every:
+                targets.append((solver.steps // sample_every + 1) * sample_every)
             n = min(targets) - solver.steps
             t0 = time.perf_counter()
             solver.step(n)
@@ -296,6 +312,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                 previous = current
                 steady_now = steady_change < case.steady.tolerance
             output_now = solver.steps % output_every == 0 or solver.steps == total or steady_now
+            if sample_every and solver.steps % sample_every == 0 and not output_now:
+                slugs.sample(solver.snapshot())
             if output_now:
                 snapshot = record()
             if bar:
@@ -310,6 +328,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         series.close()
         if vtk is not None:
             vtk.close()
+    if slugs is not None and slugs.rows:
+        slugs.write_plots(out / "slugs.png")
     movie = None
     if frames is not None and case.output.movie and len(frames.frames) > 1:
         movie = write_movie(frames.frames, out / "movie", fps=case.output.fps)
@@ -334,7 +354,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         "mach_prescribed": solver.mach_prescribed,
         "steady_change": steady_change if math.isfinite(steady_change) else None,
         "diagnostics": solver.diagnostics(),
-        "metrics": case_metrics(case, snapshot, history, rate, profiles)
+        "metrics": case_metrics(case, snapshot, history, rate, profiles, slugs)
         if status != "unstable" else {},
         "movie": movie.name if movie else None,
     }

@@ -52,6 +52,8 @@ def test_shipped_cases_validate():
         load_case(path)
 
 
+_BUBBLE = ("density: 1000.0, viscosity: 0.01, regions: [{shape: circle, centre: [0.5, 0.5], "
+           "radius: 0.1}]")
 BAD = {
     "unknown key": (["lbm.colision=mrt"], "unknown key 'lbm.colision'"),
     "wrong type": (["lbm.resolution=many"], "lbm.resolution"),
@@ -68,6 +70,17 @@ BAD = {
     "tiny resolution": (["lbm.resolution=2"], "greater than or equal to 4"),
     "non-integer nx": (["domain.size=[1.01, 1.0]"], "whole number"),
     "bad --set": (["lbm.resolution"], "expected key.path=value"),
+    "two-phase moving lid": ([f"second_fluid={{{_BUBBLE}}}"], "moving walls"),
+    "surface tension alone": (["surface_tension=0.1"], "needs a second_fluid"),
+    "contact angle alone": (["boundaries.bottom.contact_angle=60"], "needs a second_fluid"),
+    "circle without radius": (["boundaries.top.velocity=null",
+                               "second_fluid={density: 1000.0, viscosity: 0.01, regions: "
+                               "[{shape: circle, centre: [0.5, 0.5]}]}"], "needs 'radius'"),
+    "bubbles do not fit": (["boundaries.top.velocity=null",
+                            "second_fluid={density: 1000.0, viscosity: 0.01, regions: "
+                            "[{shape: bubbles, count: 50, radius: 0.2}]}"], "placed only"),
+    "contact angle range": (["boundaries.top.velocity=null", f"second_fluid={{{_BUBBLE}}}",
+                             "boundaries.bottom.contact_angle=190"], "contact_angle"),
 }
 
 
@@ -92,6 +105,7 @@ SPH_BAD = {
     "slip wall moving": (["boundaries.top.slip=true"], "free-slip wall cannot move"),
     "velocity inlet in sph": (["boundaries.left.type=velocity",
                                "boundaries.left.velocity=[1.0, 0.0]"], "SPH supports"),
+    "second fluid in sph": ([f"second_fluid={{{_BUBBLE}}}"], "multiphase SPH is not"),
 }
 
 

@@ -30,3 +30,41 @@ def laplace_errors(snapshot: dict, sigma: float, viscosity: float, density: floa
             "laplace_dp_expected": expected, "bubble_radius": radius,
             "spurious_u_max": u_max,
             "spurious_capillary_number": u_max * viscosity * density / sigma}
+
+
+def interface_points(snapshot: dict, level: float = 0.5) -> np.ndarray:
+    """Points where the phase field crosses ``level`` along grid rows and columns, (n, 2)."""
+    phase = np.asarray(snapshot["fields"]["phase"], dtype=np.float64)
+    (x0, y0), (dx, dy) = snapshot["origin"], snapshot["spacing"]
+    pts = []
+    for axis in (0, 1):
+        a, b = (phase[:-1, :], phase[1:, :]) if axis == 0 else (phase[:, :-1], phase[:, 1:])
+        i, j = np.nonzero((a - level) * (b - level) < 0)
+        frac = (level - a[i, j]) / (b[i, j] - a[i, j])
+        xs = x0 + dx * (i + (frac if axis == 0 else 0.0))
+        ys = y0 + dy * (j + (frac if axis == 1 else 0.0))
+        pts.append(np.column_stack([xs, ys]))
+    return np.concatenate(pts)
+
+
+def contact_angle_from_droplet(snapshot: dict, wall: str, domain_size) -> dict:
+    """Angle of a droplet of ``fluid`` sitting on ``wall``, measured through the droplet.
+
+    A circle (Kåsa least squares) is fitted to the interface points more than three spacings
+    from the wall; with d the signed distance of its centre from the wall line (positive into the
+    fluid), cos θ = −d / R (θ = 90° for a centre on the wall).
+    """
+    pts = interface_points(snapshot)
+    lx, ly = domain_size
+    h = snapshot["spacing"][0]
+    # coordinates (s along the wall, n normal into the fluid)
+    s, n = {"bottom": (pts[:, 0], pts[:, 1]), "top": (pts[:, 0], ly - pts[:, 1]),
+            "left": (pts[:, 1], pts[:, 0]), "right": (pts[:, 1], lx - pts[:, 0])}[wall]
+    keep = n > 3 * h
+    s, n = s[keep], n[keep]
+    A = np.column_stack([2 * s, 2 * n, np.ones_like(s)])
+    (cs, cn, c), *_ = np.linalg.lstsq(A, s**2 + n**2, rcond=None)
+    radius = float(np.sqrt(c + cs**2 + cn**2))
+    theta = float(np.degrees(np.arccos(np.clip(-cn / radius, -1.0, 1.0))))
+    return {"contact_angle_deg": theta, "droplet_radius": radius,
+            "interface_points": int(keep.sum())}

@@ -11,6 +11,7 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
+from ..geometry.regions import place_circles
 from .cgm_params import derive_colour_gradient
 from .schema import Case
 from .sph_params import derive_sph
@@ -79,11 +80,14 @@ def case_from_dict(data: dict, overrides=(), source: str = "case") -> Case:
             derive_sph(case)
         elif case.second_fluid is not None:
             derive_colour_gradient(case)
+            place_circles(case)
         else:
             derive(case)
     except UnitError as err:
         raise CaseError(f"{source}: key '{err.key}' = {err.value!r}: {err.allowed}"
                         + (f" — {err.hint}" if err.hint else "")) from None
+    except ValueError as err:  # second_fluid.regions that cannot be placed
+        raise CaseError(f"{source}: {err}") from None
     return case
 
 

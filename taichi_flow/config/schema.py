@@ -45,10 +45,15 @@ class Region(Strict):
     """One part of the initial second-fluid region (the region is the union of its parts).
 
     circle: ``centre``, ``radius``; box: ``lower``, ``upper`` corners; layer: everything below
-    (or, with ``above: true``, above) y = level + amplitude cos(2π x / wavelength).
+    (or, with ``above: true``, above) y = level + amplitude cos(2π x / wavelength); bubbles:
+    ``count`` circles of ``radius`` placed at random (reproducibly from ``seed``) inside the
+    domain, apart from each other and from the walls by ``gap`` × radius.
     """
 
-    shape: Literal["circle", "box", "layer"]
+    shape: Literal["circle", "box", "layer", "bubbles"]
+    count: int | None = Field(None, ge=1, le=10000)
+    seed: int = 0
+    gap: float = Field(0.2, ge=0, le=5)
     centre: Vector | None = None
     radius: float | None = Field(None, gt=0, description="m")
     lower: Vector | None = None
@@ -61,7 +66,7 @@ class Region(Strict):
     @model_validator(mode="after")
     def _keys_of_shape(self):
         need = {"circle": ("centre", "radius"), "box": ("lower", "upper"),
-                "layer": ("level",)}[self.shape]
+                "layer": ("level",), "bubbles": ("count", "radius")}[self.shape]
         for key in need:
             if getattr(self, key) is None:
                 raise ValueError(f"second_fluid.regions: shape '{self.shape}' needs '{key}'")
@@ -85,6 +90,9 @@ class Boundary(Strict):
     velocity: Vector | None = None  # wall: tangential wall speed; velocity: imposed u (m/s)
     pressure: float | None = None  # pressure: imposed gauge pressure (Pa)
     slip: bool = False  # wall: free slip instead of no slip (SPH)
+    contact_angle: float | None = Field(None, gt=0, lt=180, description=(
+        "wall: static contact angle in degrees, measured through `fluid` (two-phase); "
+        "default 90 (neutral)"))
 
 
 class Boundaries(Strict):
@@ -114,6 +122,8 @@ class Boundaries(Strict):
                 raise ValueError(f"boundaries.{side}.slip: only allowed with type 'wall'")
             if bc.slip and bc.velocity is not None:
                 raise ValueError(f"boundaries.{side}.slip: a free-slip wall cannot move")
+            if bc.contact_angle is not None and bc.type != "wall":
+                raise ValueError(f"boundaries.{side}.contact_angle: only allowed on walls")
             if bc.type == "open" and bc.velocity is not None:
                 raise ValueError(f"boundaries.{side}.velocity: not allowed with type 'open'")
             if bc.type == "wall" and bc.velocity is not None and bc.velocity[normal] != 0:
@@ -154,6 +164,10 @@ class ColourGradient(Strict):
         "rate of the q_x, q_y moments: 'magic' sets (1/ω − ½)(1/s_q − ½) = 3/16 so half-way "
         "bounce-back walls sit exactly half-way for any τ (Ginzburg 2008); 'lambda' is the "
         "thesis' λ ω_eff"))
+    wetting: Literal["geometric", "reorientation"] = Field("geometric", description=(
+        "walls with a contact angle: 'reorientation' = the thesis' neutral ψ extrapolation "
+        "(eq. 3.12.27) + gradient re-orientation (Xu 2017); 'geometric' also sets the wall ψ "
+        "from ∂_n ψ = −cot θ |∂_t ψ| (Ding & Spelt 2007)"))
     energy_source: bool = Field(False, description=(
         "include the e-moment term C_1 of the Ba source (eq. 3.12.19); measured to destabilise "
         "density ratios ≥ 100 and to raise the Galilean error, so off by default"))
@@ -247,6 +261,23 @@ class DamBreak(Strict):
     until: float = Field(3.0, gt=0, le=9.0, description="last T = t sqrt(2g/a) compared")
 
 
+class Slugs(Strict):
+    """Pipe statistics (analysis/slugs.py): holdup, regime, slugs, bubble speed, Δp."""
+
+    slug_threshold: float = Field(0.9, gt=0.5, le=1.0, description="holdup of a slug column")
+    probe: float = Field(0.5, ge=0, le=1, description="probe station x / L")
+    dp_length: float = Field(1.0, gt=0, description="Δp over the first dp_length × D")
+    sample_interval: float | None = Field(None, gt=0, description=(
+        "s between holdup samples (time series, periodogram, space-time diagram); default "
+        "D / (10 reference.velocity)"))
+
+
+class ContactAngle(Strict):
+    """Droplet of ``fluid`` on a wall: angle from a circle fitted to its interface."""
+
+    wall: Literal["bottom", "top", "left", "right"] = "bottom"
+
+
 class Analysis(Strict):
     ghia: Ghia | None = None
     average_last: float = Field(0.0, ge=0, description=(
@@ -256,6 +287,8 @@ class Analysis(Strict):
     hydrostatic: bool = False
     dam_break: DamBreak | None = None
     laplace: bool = Field(False, description="static bubble: Δp against σ/R, spurious currents")
+    slugs: Slugs | None = None
+    contact_angle: ContactAngle | None = None
     layered_poiseuille: bool = Field(False, description=(
         "two fluids in layers between walls: u_x(y) against the two-layer analytic profile"))
 
@@ -272,6 +305,8 @@ class Case(Strict):
     body_force: Vector = (0.0, 0.0)
     boundaries: Boundaries
     initial_velocity: Vector = (0.0, 0.0)
+    initial_profile: Literal["uniform", "parabolic"] = Field("uniform", description=(
+        "parabolic: u(y) = initial_velocity · 4 y (H − y) / H² (channel Poiseuille shape)"))
     fluid_region: tuple[Vector, Vector] | None = Field(
         None, description="[[x0, y0], [x1, y1]] filled with fluid (SPH); default the domain")
     time: Time
@@ -297,6 +332,9 @@ class Case(Strict):
                     what = "type 'open'" if bc.type == "open" else "slip: true"
                     raise ValueError(f"boundaries.{side}: {what} is implemented for method "
                                      "'sph' only")
+            if self.initial_profile != "uniform" and self.second_fluid is None:
+                raise ValueError("initial_profile: 'parabolic' is implemented for two-phase "
+                                 "LBM and for SPH; single-phase LBM starts uniform")
             if self.fluid_region is not None:
                 raise ValueError("fluid_region: single-phase LBM fills the whole domain; "
                                  "allowed for method 'sph' only")
@@ -321,8 +359,10 @@ class Case(Strict):
                                  "analysis.layered_poiseuille for two fluids")
         elif self.surface_tension > 0:
             raise ValueError("surface_tension: needs a second_fluid")
-        elif self.analysis.laplace or self.analysis.layered_poiseuille:
-            raise ValueError("analysis: laplace/layered_poiseuille need a second_fluid")
+        elif any(getattr(self.boundaries, s).contact_angle is not None for s in SIDES):
+            raise ValueError("boundaries: contact_angle needs a second_fluid")
+        elif self.analysis.laplace or self.analysis.layered_poiseuille or self.analysis.slugs:
+            raise ValueError("analysis: laplace/layered_poiseuille/slugs need a second_fluid")
         if self.fluid_region is not None:
             (x0, y0), (x1, y1) = self.fluid_region
             lx, ly = self.domain.size

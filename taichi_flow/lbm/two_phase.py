@@ -35,6 +35,7 @@ import taichi as ti
 from .. import backend
 from ..config.cgm_params import derive_colour_gradient
 from ..config.schema import SIDES
+from ..geometry.regions import second_fluid_fraction
 from . import colour, lattice
 from .gradient import gradient
 from .lattice import EX, EY, MINV, OPP, M
@@ -42,27 +43,61 @@ from .recolouring import recoloured_red_i
 from .solver import padded_extents
 from .surface_tension import amplitude, perturbation_i
 
-
-def region_fraction(case, nx: int, ny: int, dx: float, samples: int = 4) -> np.ndarray:
-    """Volume fraction of ``second_fluid`` per node (nx, ny), by samples² sub-points per cell."""
-    offsets = (np.arange(samples) + 0.5) / samples
-    cx = (np.arange(nx)[:, None] + offsets[None, :]).ravel() * dx
-    cy = (np.arange(ny)[:, None] + offsets[None, :]).ravel() * dx
-    X, Y = np.meshgrid(cx, cy, indexing="ij")
-    inside = np.zeros_like(X, dtype=bool)
-    for r in case.second_fluid.regions:
-        if r.shape == "circle":
-            inside |= (X - r.centre[0]) ** 2 + (Y - r.centre[1]) ** 2 <= r.radius**2
-        elif r.shape == "box":
-            inside |= (X >= r.lower[0]) & (X <= r.upper[0]) & (Y >= r.lower[1]) & \
-                (Y <= r.upper[1])
-        else:
-            wave = r.amplitude * np.cos(2 * np.pi * X / r.wavelength) if r.amplitude else 0.0
-            inside |= (Y >= r.level + wave) if r.above else (Y <= r.level + wave)
-    return inside.reshape(nx, samples, ny, samples).mean(axis=(1, 3))
-
-
 MAGIC = 3.0 / 16.0
+_SIDE_OF = {(-1, 0): "left", (1, 0): "right", (0, -1): "bottom", (0, 1): "top"}
+
+
+def geometric_wall(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, NY: int):
+    """Wall ghost nodes with a contact angle (not corners): side code and cot θ_red."""
+    direction = np.zeros(mask.shape, dtype=np.int8)
+    cot = np.zeros(mask.shape)
+    rows = {"bottom": (1, np.s_[1:NX - 1, 0]), "top": (2, np.s_[1:NX - 1, NY - 1]),
+            "left": (3, np.s_[0, 1:NY - 1]), "right": (4, np.s_[NX - 1, 1:NY - 1])}
+    for side, (code, sl) in rows.items():
+        theta = angles.get(side)
+        if theta is None:
+            continue
+        theta_red = np.radians(theta if red_is_fluid else 180.0 - theta)
+        direction[sl] = np.where(mask[sl] != 0, code, 0)
+        cot[sl] = 1.0 / np.tan(theta_red)
+    return direction, cot
+
+
+def wetting_targets(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, NY: int):
+    """Per fluid node next to a wall with a contact angle: flag and the two candidate colour-
+    gradient directions n1, n2 (thesis eqs. 3.12.28-3.12.31; spec §7.9, A13).
+
+    The wall normal n^s = −Σ_{solid i} w_i e_i / |…| points from the wall into the fluid. The
+    thesis' θ is measured through the blue (ψ = −1) phase; case angles are through ``fluid``,
+    so θ_blue = 180° − θ when ``fluid`` is red.
+    """
+    flag = np.zeros(mask.shape, dtype=np.int8)
+    targets = np.zeros(mask.shape + (4,))
+    ring = {(x, y) for x in (1, NX - 2) for y in range(1, NY - 1)} | \
+        {(x, y) for y in (1, NY - 2) for x in range(1, NX - 1)}  # walls are domain sides
+    for x, y in sorted(ring):
+        ns, thetas = np.zeros(2), []
+        for i in range(1, 9):
+            ex, ey = lattice.EX[i], lattice.EY[i]
+            if mask[x + ex, y + ey]:
+                ns -= lattice.W[i] * np.array([ex, ey])
+                for key in ((ex, 0), (0, ey)):
+                    side = _SIDE_OF.get(key)
+                    if side and angles.get(side) is not None and \
+                            mask[x + key[0], y + key[1]]:
+                        thetas.append(angles[side])
+        if not thetas or not ns.any():
+            continue
+        theta = np.radians(np.mean(thetas))
+        if red_is_fluid:
+            theta = np.pi - theta
+        nx_, ny_ = ns / np.linalg.norm(ns)
+        c, s = np.cos(theta), np.sin(theta)
+        flag[x, y] = 1
+        targets[x, y] = (nx_ * c - ny_ * s, ny_ * c + nx_ * s,
+                         nx_ * c + ny_ * s, ny_ * c - nx_ * s)
+    return flag, targets
+
 
 
 class ColourGradientSolver:
@@ -108,6 +143,18 @@ class ColourGradientSolver:
         names = ("rho_r", "rho_b", "ux", "uy", "psi") + (("qx", "qy") if hermite else ())
         self.fields = {n: ti.field(real, shape=(NXP, NYP)) for n in names}
         self.solid = ti.field(ti.i8, shape=(NXP, NYP))
+        angles = {side: getattr(case.boundaries, side).contact_angle for side in SIDES}
+        has_wetting = any(a is not None for a in angles.values())
+        geometric = cg.wetting == "geometric"
+        if has_wetting:  # gradient re-orientation targets n1, n2 at wall-adjacent fluid nodes
+            self.wet_flag = ti.field(ti.i8, shape=(NXP, NYP))
+            self.wet_n = ti.Vector.field(4, real, shape=(NXP, NYP))
+            self.wall_dir = ti.field(ti.i8, shape=(NXP, NYP))
+            self.wall_cot = ti.field(real, shape=(NXP, NYP))
+        wet_flag = self.wet_flag if has_wetting else None
+        wet_n = self.wet_n if has_wetting else None
+        wall_dir = self.wall_dir if has_wetting else None
+        wall_cot = self.wall_cot if has_wetting else None
         rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
         qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
         solid = self.solid
@@ -143,6 +190,31 @@ class ColourGradientSolver:
                 jx += 0.5 * rho * gx
                 jy += 0.5 * rho * gy
             return rr, rb, jx / rho, jy / rho
+
+        @ti.func
+        def fluid_psi(x, y, fallback):
+            """ψ at (x, y) wrapped; ``fallback`` where that node is solid."""
+            sx, sy = wrap(x, y)
+            return ti.select(solid[sx, sy] != 0, fallback, psi_f[sx, sy])
+
+        @ti.func
+        def geometric_ghost(x, y, d):
+            """Ding & Spelt (2007) wall value: ∂_n ψ = −cot θ_r |∂_t ψ| (θ_r through red)."""
+            fx, fy, nx_, ny_ = x, y, 0, 0  # first fluid node, inward normal
+            if d == 1:
+                fy, ny_ = 1, 1
+            elif d == 2:
+                fy, ny_ = NY - 2, -1
+            elif d == 3:
+                fx, nx_ = 1, 1
+            else:
+                fx, nx_ = NX - 2, -1
+            centre = psi_f[fx, fy]
+            second = fluid_psi(fx + nx_, fy + ny_, centre)
+            tx, ty = ny_ * ny_, nx_ * nx_  # tangent
+            plus = fluid_psi(fx + tx, fy + ty, centre)
+            minus = fluid_psi(fx - tx, fy - ty, centre)
+            return ti.min(1.0, ti.max(-1.0, second + wall_cot[x, y] * ti.abs(plus - minus)))
 
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
@@ -181,6 +253,10 @@ class ColourGradientSolver:
                                 num += lattice.W[i] * psi_f[sx, sy]
                                 den += lattice.W[i]
                     psi_f[x, y] = ti.select(den > 0, num / ti.max(den, 1e-30), 0.0)
+                    if ti.static(has_wetting and geometric):
+                        d = wall_dir[x, y]
+                        if d != 0:
+                            psi_f[x, y] = geometric_ghost(x, y, d)
                     if ti.static(hermite):
                         qx_f[x, y] = 0.0
                         qy_f[x, y] = 0.0
@@ -244,6 +320,14 @@ class ColourGradientSolver:
                             f[i] += MINV[i][k] * delta_m[k]
                 cx, cy = gradient(psi_f, x, y)
                 cn = ti.sqrt(cx * cx + cy * cy)
+                if ti.static(has_wetting):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
+                    if wet_flag[x, y] != 0 and cn > 1e-12:
+                        t = wet_n[x, y]
+                        d1 = (cx / cn - t[0]) ** 2 + (cy / cn - t[1]) ** 2
+                        d2 = (cx / cn - t[2]) ** 2 + (cy / cn - t[3]) ** 2
+                        first = d1 <= d2
+                        cx = cn * ti.select(first, t[0], t[2])
+                        cy = cn * ti.select(first, t[1], t[3])
                 if ti.static(has_tension):
                     a = amplitude(sigma, omega)
                     for i in ti.static(range(9)):
@@ -255,13 +339,13 @@ class ColourGradientSolver:
 
         @ti.kernel
         def initialise(dst_r: ti.template(), dst_b: ti.template(), rr: ti.types.ndarray(),
-                       rb: ti.types.ndarray(), ux: real, uy: real):
+                       rb: ti.types.ndarray(), ux: ti.types.ndarray(), uy: ti.types.ndarray()):
             for x, y in ti.ndrange(nx, ny):
                 for i in ti.static(range(9)):
-                    dst_r[i, x + 1, y + 1] = colour.equilibrium_i(i, rr[x, y], alpha_r, ux, uy,
-                                                                  hermite)
-                    dst_b[i, x + 1, y + 1] = colour.equilibrium_i(i, rb[x, y], alpha_b, ux, uy,
-                                                                  hermite)
+                    dst_r[i, x + 1, y + 1] = colour.equilibrium_i(i, rr[x, y], alpha_r, ux[x, y],
+                                                                  uy[x, y], hermite)
+                    dst_b[i, x + 1, y + 1] = colour.equilibrium_i(i, rb[x, y], alpha_b, ux[x, y],
+                                                                  uy[x, y], hermite)
 
         self._moments, self._collide = moments, collide
         mask = np.zeros((NXP, NYP), dtype=np.int8)
@@ -270,12 +354,23 @@ class ColourGradientSolver:
             if getattr(case.boundaries, side).type == "wall":
                 mask[sl] = 1
         self.solid.from_numpy(mask)
-        x_second = region_fraction(case, nx, ny, self.units.dx)
+        if has_wetting:
+            flag, targets = wetting_targets(mask, angles, setup.red_is_fluid, NX, NY)
+            self.wet_flag.from_numpy(flag)
+            self.wet_n.from_numpy(targets.astype(self.np_real))
+            direction, cot = geometric_wall(mask, angles, setup.red_is_fluid, NX, NY)
+            self.wall_dir.from_numpy(direction)
+            self.wall_cot.from_numpy(cot.astype(self.np_real))
+        x_second = second_fluid_fraction(case, nx, ny, self.units.dx)
         x_red = 1.0 - x_second if setup.red_is_fluid else x_second
-        ux0, uy0 = (self.units.velocity_to_lattice(v) for v in case.initial_velocity)
-        initialise(self.f[0][self._cur], self.f[1][self._cur],
-                   np.ascontiguousarray(x_red * rho_r0, dtype=self.np_real),
-                   np.ascontiguousarray((1.0 - x_red) * rho_b0, dtype=self.np_real), ux0, uy0)
+        shape = np.ones((nx, ny))
+        if case.initial_profile == "parabolic":
+            eta = (np.arange(ny) + 0.5) / ny
+            shape = shape * (4.0 * eta * (1.0 - eta))[None, :]
+        ux0, uy0 = (self.units.velocity_to_lattice(v) * shape for v in case.initial_velocity)
+        as_real = lambda a: np.ascontiguousarray(a, dtype=self.np_real)  # noqa: E731
+        initialise(self.f[0][self._cur], self.f[1][self._cur], as_real(x_red * rho_r0),
+                   as_real((1.0 - x_red) * rho_b0), as_real(ux0), as_real(uy0))
         self._update_moments()
         self._fields_cache = None
 
@@ -345,6 +440,9 @@ class ColourGradientSolver:
         vel = np.stack([lf["ux"], lf["uy"]], axis=-1) * u.velocity_scale
         return {"kind": "grid", "time": self.time, "step": self.steps,
                 "origin": (0.5 * u.dx, 0.5 * u.dx), "spacing": (u.dx, u.dx),
+                "reference_pressure": self.setup.pressure0 * scale,
+                "walls": {side: getattr(self.case.boundaries, side).type == "wall"
+                          for side in SIDES},
                 "fields": {"rho": lf["rho"] * u.rho0,
                            "p": (lf["p"] - self.setup.pressure0) * scale, "u": vel,
                            "phase": self.fluid_fraction()}}

@@ -10,9 +10,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import matplotlib
+import matplotlib.patches
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.colors import ListedColormap
+from matplotlib.colors import LinearSegmentedColormap, ListedColormap
 from matplotlib.figure import Figure
 
 QUANTITIES = {  # name: (colorbar label, colormap, streamline colour)
@@ -23,6 +24,9 @@ QUANTITIES = {  # name: (colorbar label, colormap, streamline colour)
     "vorticity": ("ω [1/s]", "RdBu_r", "black"),
 }
 _FIELD = {"density": "rho", "pressure": "p", "phase": "phase"}
+# two clear colours for two-phase frames: light fluid (gas) pale sand, fluid (liquid) deep blue
+PHASE_COLOURS = ("#f3e3bf", "#1d4f91")
+PHASE_CMAP = LinearSegmentedColormap.from_list("phase", PHASE_COLOURS)
 _WIDTH_IN = 8.0  # figure width [in]; the height follows the first snapshot's aspect ratio
 
 
@@ -130,6 +134,9 @@ class FrameWriter:
         label, cmap_name, _ = QUANTITIES[self.quantity]
         cmap = matplotlib.colormaps[cmap_name].with_extremes(bad="0.6")
         grid = snapshot["kind"] == "grid"
+        if grid and self.quantity == "phase":
+            cmap, self.limits = PHASE_CMAP.with_extremes(bad="0.6"), (0.0, 1.0)
+            label = "phase: 1 = fluid, 0 = second fluid"
         bounds = _grid_bounds(snapshot) if grid else snapshot["bounds"]
         fig, horizontal = self._figure(bounds)
         ax = fig.add_subplot()
@@ -138,8 +145,11 @@ class FrameWriter:
             vmin, vmax = self._frame_limits(values)
             mappable = ax.imshow(values.T, origin="lower", extent=(*bounds[0], *bounds[1]),
                                  cmap=cmap, vmin=vmin, vmax=vmax, interpolation="nearest")
+            if self.quantity == "phase":
+                self._interface(ax, snapshot, values)
             if self.streamlines:
                 self._streamlines(ax, snapshot)
+            self._walls(ax, snapshot, bounds)
         else:
             mappable = self._scatter(ax, fig, snapshot, bounds, cmap)
         ax.set_xlim(*bounds[0])
@@ -147,7 +157,8 @@ class FrameWriter:
         ax.set_aspect("equal")
         ax.set_xlabel("x [m]")
         ax.set_ylabel("y [m]")
-        ax.set_title(f"{self.title}  t = {float(snapshot['time']):.3g} s".strip())
+        ax.set_title(f"{self.title}  t = {float(snapshot['time']):.3g} s".strip(),
+                     pad=12 if snapshot.get("walls") else 6)
         fig.colorbar(mappable, ax=ax, label=label,
                      orientation="horizontal" if horizontal else "vertical")
         path = self.directory / f"frame_{len(self.frames):05d}.png"
@@ -155,6 +166,30 @@ class FrameWriter:
         fig.clear()
         self.frames.append(path)
         return path
+
+    @staticmethod
+    def _interface(ax, snapshot: dict, values: np.ndarray) -> None:
+        """The phase = ½ contour (the interface) as a thin dark line."""
+        if not (np.nanmin(values) < 0.5 < np.nanmax(values)):
+            return
+        nx, ny = values.shape
+        (x0, y0), (dx, dy) = snapshot["origin"], snapshot["spacing"]
+        x = x0 + dx * np.arange(nx)
+        y = y0 + dy * np.arange(ny)
+        ax.contour(x, y, values.T, levels=[0.5], colors="k", linewidths=0.6)
+
+    @staticmethod
+    def _walls(ax, snapshot: dict, bounds) -> None:
+        """Grey bands outside the domain on its wall sides (snapshot ``walls``)."""
+        walls = snapshot.get("walls") or {}
+        (xmin, xmax), (ymin, ymax) = bounds
+        t = 0.012 * max(xmax - xmin, ymax - ymin)
+        bands = {"bottom": (xmin, ymin - t, xmax - xmin, t), "top": (xmin, ymax, xmax - xmin, t),
+                 "left": (xmin - t, ymin, t, ymax - ymin), "right": (xmax, ymin, t, ymax - ymin)}
+        for side, (x, y, w, h) in bands.items():
+            if walls.get(side):
+                ax.add_patch(matplotlib.patches.Rectangle((x, y), w, h, color="0.45",
+                                                          clip_on=False, lw=0))
 
     def _streamlines(self, ax, snapshot: dict) -> None:
         fields = snapshot["fields"]

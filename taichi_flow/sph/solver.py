@@ -175,8 +175,11 @@ class SPHSolver:
         setup, case = self.setup, self.case
         n = len(layout.positions)
         fluid = layout.kind == FLUID
-        u0 = np.where(fluid[:, None], np.asarray(case.initial_velocity, float)[None, :],
-                      layout.wall_velocity)
+        u_init = np.asarray(case.initial_velocity, float)[None, :]
+        if case.initial_profile == "parabolic":
+            eta = layout.positions[:, 1:2] / case.domain.size[1]
+            u_init = u_init * 4.0 * eta * (1.0 - eta)
+        u0 = np.where(fluid[:, None], u_init, layout.wall_velocity)
         rho = np.full(n, setup.rho0)
         if self.continuity and gravity[1] < 0 and gravity[0] == 0:
             # hydrostatic start under gravity: p = p0 + ρ0 |g| (y_surface − y), by the inverse EOS

@@ -1,0 +1,220 @@
+"""Slug-flow statistics of a pipe run (thesis §4.4; spec seed-cases §7–§8).
+
+Works on grid snapshots with the ``phase`` field (volume fraction of the case's ``fluid``, the
+liquid) and on the time series the run collects; knows nothing about the method.
+
+* holdup H(x) = cross-section mean of the liquid fraction, per column;
+* light-phase regions: connected components of phase < ½ (4-connected, wrapped on periodic x);
+* slugs: runs of columns with H ≥ ``slug_threshold`` (liquid bridging the pipe);
+* regime: annular (one light region spanning the pipe, liquid on both walls everywhere),
+  stratified / wavy (light region spanning the pipe along one wall; wavy when the interface
+  height varies by more than 5 % of D), slug (separate light regions, one at least D long, and
+  bridging slugs), bubbly/dispersed (separate shorter light regions), mist (liquid as droplets);
+* bubble speed ratio: mean u_x of the light phase over the mixture velocity (area mean u_x);
+* slug frequency: peak of the periodogram of the mean-removed holdup at the probe station;
+* pressure drop over the first ``dp_length`` × D of the pipe over the absolute pressure p0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def label_regions(mask: np.ndarray, periodic_x: bool) -> tuple[np.ndarray, int]:
+    """4-connected component labels (0 = background, 1..n) of a boolean (nx, ny) mask."""
+    nx, ny = mask.shape
+    big = nx * ny + 1
+    labels = np.where(mask, np.arange(1, nx * ny + 1).reshape(nx, ny), big)
+    while True:
+        best = labels.copy()
+        for axis, wrap in ((0, periodic_x), (1, False)):
+            for shift in (1, -1):
+                moved = np.roll(labels, shift, axis=axis)
+                if not wrap:  # nothing enters from outside
+                    edge = [slice(None)] * 2
+                    edge[axis] = 0 if shift == 1 else -1
+                    moved[tuple(edge)] = big
+                best = np.minimum(best, np.where(mask, moved, big))
+        if np.array_equal(best, labels):
+            break
+        labels = best
+    labels = np.where(mask, labels, 0)
+    unique = np.unique(labels[labels > 0])
+    remap = np.zeros(big + 1, dtype=np.int64)
+    remap[unique] = np.arange(1, len(unique) + 1)
+    return remap[labels], len(unique)
+
+
+def _runs(flags: np.ndarray, periodic: bool) -> list[int]:
+    """Lengths of the runs of True in a 1D array (joined across the ends when periodic)."""
+    if flags.all():
+        return [len(flags)]
+    if periodic and flags.any():
+        start = int(np.argmin(flags))  # rotate so that the array starts on a False
+        flags = np.roll(flags, -start)
+    padded = np.concatenate([[False], flags, [False]]).astype(int)
+    d = np.diff(padded)
+    return list(np.flatnonzero(d == -1) - np.flatnonzero(d == 1))
+
+
+class SlugMonitor:
+    """Per-output pipe statistics (rows for series.csv) and the run's slug metrics."""
+
+    def __init__(self, case, slug_threshold: float = 0.9, probe: float = 0.5,
+                 dp_length: float = 1.0, sample_interval: float | None = None):
+        self.length, self.diameter = case.domain.size
+        self.sample_interval = sample_interval or self.diameter / (10 * case.reference.velocity)
+        self.periodic = case.boundaries.left.type == "periodic"
+        self.threshold = slug_threshold
+        self.probe = probe
+        self.dp_length = dp_length
+        self.times: list[float] = []
+        self.holdup_xt: list[np.ndarray] = []
+        self.rows: list[dict] = []
+
+    def sample(self, snapshot: dict) -> None:
+        """Record the holdup along the pipe (time series, periodogram, space–time diagram)."""
+        holdup = np.asarray(snapshot["fields"]["phase"], dtype=np.float64).mean(axis=1)
+        if self.times and snapshot["time"] <= self.times[-1]:
+            return
+        self.times.append(float(snapshot["time"]))
+        self.holdup_xt.append(holdup)
+
+    def probe_series(self) -> np.ndarray:
+        i = min(len(self.holdup_xt[0]) - 1, int(self.probe * len(self.holdup_xt[0])))
+        return np.array([h[i] for h in self.holdup_xt])
+
+    def row(self, snapshot: dict) -> dict:
+        """Statistics of one output snapshot (kept for the run's metrics)."""
+        f = snapshot["fields"]
+        liquid = np.asarray(f["phase"], dtype=np.float64)
+        ux = np.asarray(f["u"], dtype=np.float64)[..., 0]
+        p = np.asarray(f["p"], dtype=np.float64)
+        dx = snapshot["spacing"][0]
+        nx, ny = liquid.shape
+        holdup = liquid.mean(axis=1)
+        gas = 1.0 - liquid
+        _, n_light = label_regions(liquid < 0.5, self.periodic)
+        slugs = [n * dx for n in _runs(holdup >= self.threshold, self.periodic)]
+        i_probe = min(nx - 1, int(self.probe * nx))
+        n_dp = max(1, min(nx - 1, int(round(self.dp_length * self.diameter / dx))))
+        u_mix = float(ux.mean())
+        u_gas = float((gas * ux).sum() / gas.sum()) if gas.sum() > 0 else float("nan")
+        u_liq = float((liquid * ux).sum() / liquid.sum()) if liquid.sum() > 0 else float("nan")
+        p0 = float(snapshot.get("reference_pressure", 0.0))
+        row = {"holdup_mean": float(holdup.mean()), "holdup_probe": float(holdup[i_probe]),
+               "n_light_regions": n_light, "n_slugs": len(slugs),
+               "slug_length_mean": float(np.mean(slugs)) if slugs else 0.0,
+               "u_mixture": u_mix, "u_gas": u_gas, "u_liquid": u_liq,
+               "dp_over_p0": float((p[0].mean() - p[n_dp].mean()) / p0) if p0 else None,
+               "regime": self.regime(liquid)}
+        self.sample(snapshot)
+        self.rows.append(row)
+        return row
+
+    def regime(self, liquid: np.ndarray) -> str:
+        gas_mask = liquid < 0.5
+        labels, n = label_regions(gas_mask, self.periodic)
+        holdup = liquid.mean(axis=1)
+        if n == 0:
+            return "single-phase liquid"
+        spanning = [k for k in range(1, n + 1) if (labels == k).any(axis=1).all()]
+        wet_bottom = (liquid[:, 0] >= 0.5).all()
+        wet_top = (liquid[:, -1] >= 0.5).all()
+        if spanning:
+            if wet_bottom and wet_top:
+                return "annular"
+            if not (liquid >= 0.5).any(axis=1).all():
+                return "mist"
+            # interface height = liquid depth per column
+            depth = holdup * self.diameter
+            return "wavy" if depth.std() > 0.05 * self.diameter else "stratified"
+        # Taylor bubbles: some light region at least one diameter long, with bridging slugs
+        extent = max((labels == k).any(axis=1).sum() for k in range(1, n + 1))
+        dx = self.length / liquid.shape[0]
+        if (holdup >= self.threshold).any() and extent * dx >= self.diameter:
+            return "slug"
+        return "bubbly/dispersed"
+
+    def metrics(self, history: list[dict], last_fraction: float = 0.25) -> dict:
+        """Run metrics; averages over the last ``last_fraction`` of the outputs."""
+        if not self.rows:
+            return {}
+        k0 = int((1.0 - last_fraction) * len(self.rows))
+        tail = self.rows[k0:] or self.rows[-1:]
+        final = self.rows[-1]
+        ratio = [r["u_gas"] / r["u_mixture"] for r in tail if r["u_mixture"]]
+        dp = [r["dp_over_p0"] for r in tail if r["dp_over_p0"] is not None]
+        masses = [(h["mass_fluid"], h["mass_second_fluid"]) for h in history
+                  if "mass_fluid" in h]
+        balance = None
+        if len(masses) > 1:
+            m0, m1 = np.array(masses[0]), np.array(masses[-1])
+            balance = float(np.max(np.abs(m1 - m0) / m0))
+        return {"regime": final["regime"], "n_light_regions": final["n_light_regions"],
+                "n_slugs": final["n_slugs"],
+                "bubble_speed_ratio": float(np.mean(ratio)) if ratio else None,
+                "gas_over_liquid_speed": float(np.mean([r["u_gas"] / r["u_liquid"]
+                                                        for r in tail])),
+                "slug_frequency_hz": self.dominant_frequency(),
+                "slug_length_mean": float(np.mean([r["slug_length_mean"] for r in tail])),
+                "dp_over_p0_mean": float(np.mean(dp)) if dp else None,
+                "mass_balance_rel": balance}
+
+    def dominant_frequency(self) -> float | None:
+        """Peak of the periodogram of the mean-removed probe holdup, resampled uniformly."""
+        t = np.array(self.times)
+        if len(t) < 8:
+            return None
+        freq, power = self._periodogram()
+        return float(freq[1:][np.argmax(power[1:])]) if power[1:].max() > 0 else None
+
+    def _periodogram(self):
+        t = np.array(self.times)
+        uniform = np.linspace(t[0], t[-1], len(t))
+        return periodogram(np.interp(uniform, t, self.probe_series()), uniform[1] - uniform[0])
+
+    def write_plots(self, path) -> None:
+        """Holdup time series, periodogram and space–time diagram of the holdup."""
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        t = np.array(self.times)
+        hx = np.array(self.holdup_xt)
+        fig = Figure(figsize=(11, 7.5), layout="constrained")
+        FigureCanvasAgg(fig)
+        grid = fig.add_gridspec(2, 2, height_ratios=[1, 1.3])
+        ax = fig.add_subplot(grid[0, 0])
+        ax.plot(t, self.probe_series(), lw=1.0, label=f"x = {self.probe:.2g} L")
+        ax.plot(t, hx.mean(axis=1), lw=1.0, ls="--", label="pipe mean")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("liquid holdup [-]")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        ax = fig.add_subplot(grid[0, 1])
+        if len(t) >= 8:
+            freq, power = self._periodogram()
+            ax.semilogy(freq[1:], power[1:] + 1e-30, lw=1.0)
+            peak = self.dominant_frequency()
+            if peak:
+                ax.axvline(peak, color="k", lw=0.8, ls=":", label=f"peak {peak:.3g} Hz")
+                ax.legend(fontsize=8)
+        ax.set_xlabel("f [Hz]")
+        ax.set_ylabel("periodogram of probe holdup")
+        ax.grid(alpha=0.3)
+        ax = fig.add_subplot(grid[1, :])
+        mesh = ax.imshow(hx, origin="lower", aspect="auto", cmap="Blues", vmin=0, vmax=1,
+                         extent=(0, self.length, t[0], t[-1] if len(t) > 1 else t[0] + 1))
+        fig.colorbar(mesh, ax=ax, label="liquid holdup [-]")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("t [s]")
+        ax.set_title("space–time diagram of the holdup (slugs are stripes; slope = speed)")
+        fig.savefig(path, dpi=110)
+
+
+def periodogram(signal: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided periodogram |FFT|² of the mean-removed signal sampled every dt."""
+    x = np.asarray(signal, dtype=np.float64)
+    x = x - x.mean()
+    spectrum = np.abs(np.fft.rfft(x)) ** 2 / len(x)
+    return np.fft.rfftfreq(len(x), dt), spectrum

@@ -1,0 +1,109 @@
+"""Slug analysis on synthetic pipe states with known answers (issue 6: recovered within 2 %)."""
+
+import numpy as np
+import pytest
+
+from taichi_flow.analysis.slugs import SlugMonitor, label_regions, periodogram
+from taichi_flow.config import case_from_dict
+
+LENGTH, D = 0.6, 0.04
+NX, NY = 300, 20
+DX = LENGTH / NX
+
+
+def pipe_case(periodic=True):
+    side = {"type": "periodic"} if periodic else {"type": "wall"}
+    return case_from_dict({
+        "name": "pipe-test", "method": "lbm", "domain": {"size": [LENGTH, D]},
+        "fluid": {"density": 5.0, "viscosity": 1e-3},
+        "second_fluid": {"density": 1.0, "viscosity": 2e-3,
+                         "regions": [{"shape": "layer", "level": 0.02, "above": True}]},
+        "boundaries": {"left": side, "right": side, "bottom": {"type": "wall"},
+                       "top": {"type": "wall"}},
+        "time": {"t_end": 1.0}, "reference": {"velocity": 0.1, "length": D},
+        "lbm": {"resolution": NY, "u_lattice": 0.01}, "output": {"interval": 0.1},
+        "analysis": {"slugs": {}}})
+
+
+def snapshot(liquid, t=0.0, ux=None):
+    ux = np.full(liquid.shape, 0.1) if ux is None else ux
+    u = np.stack([ux, np.zeros_like(ux)], axis=-1)
+    return {"kind": "grid", "time": t, "origin": (DX / 2, DX / 2), "spacing": (DX, DX),
+            "reference_pressure": 1.0,
+            "fields": {"phase": liquid, "u": u, "p": np.zeros_like(liquid)}}
+
+
+def bubble_train(shift_columns=0, bubble=60, period=100):
+    """Taylor bubbles `bubble` columns long every `period` columns, liquid films of 3 rows."""
+    liquid = np.ones((NX, NY))
+    cols = (np.arange(NX) - shift_columns) % period < bubble
+    liquid[np.ix_(cols, np.arange(3, NY - 3))] = 0.0
+    return liquid
+
+
+def test_labels_count_separate_regions_and_join_across_periodic_ends():
+    mask = np.zeros((10, 6), bool)
+    mask[0:2, 1:3] = True
+    mask[8:10, 1:3] = True  # touches the first blob across x = 0
+    mask[4:6, 4:6] = True
+    assert label_regions(mask, periodic_x=True)[1] == 2
+    assert label_regions(mask, periodic_x=False)[1] == 3
+
+
+def test_slug_length_count_and_regime_of_a_bubble_train():
+    mon = SlugMonitor(pipe_case())
+    row = mon.row(snapshot(bubble_train(shift_columns=30)))
+    assert row["n_light_regions"] == 3
+    assert row["n_slugs"] == 3
+    assert row["slug_length_mean"] == pytest.approx(40 * DX, rel=0.02)  # 100 - 60 columns
+    assert row["regime"] == "slug"
+    assert row["holdup_mean"] == pytest.approx(1 - 0.6 * (NY - 6) / NY, rel=1e-12)
+
+
+@pytest.mark.parametrize("layout,regime", [("annular", "annular"), ("stratified", "stratified"),
+                                           ("wavy", "wavy"), ("bubbles", "bubbly/dispersed")])
+def test_regimes(layout, regime):
+    liquid = np.ones((NX, NY))
+    x = np.arange(NX)
+    if layout == "annular":
+        liquid[:, 4:NY - 4] = 0.0
+    elif layout == "stratified":
+        liquid[:, NY // 2:] = 0.0
+    elif layout == "wavy":
+        for i in x:
+            liquid[i, int(NY / 2 + 5 * np.sin(2 * np.pi * i / 75)):] = 0.0
+    else:
+        for c in range(10, NX, 40):
+            liquid[c:c + 4, 8:12] = 0.0
+    assert SlugMonitor(pipe_case()).regime(liquid) == regime
+
+
+def test_slug_frequency_from_the_periodogram_of_a_travelling_train():
+    """Train of period 0.2 m moving at 0.3 m/s past the probe: f = 1.5 Hz."""
+    mon = SlugMonitor(pipe_case())
+    dt, speed = 0.04, 0.3
+    for k in range(500):
+        shift = speed * k * dt / DX  # columns travelled
+        mon.row(snapshot(bubble_train(shift_columns=int(round(shift))), t=k * dt))
+    assert mon.dominant_frequency() == pytest.approx(1.5, rel=0.02)
+    m = mon.metrics([])
+    assert m["regime"] == "slug" and m["slug_length_mean"] == pytest.approx(40 * DX, rel=0.02)
+
+
+def test_periodogram_peak_of_a_sine():
+    t = np.arange(2000) * 0.01
+    f, p = periodogram(0.3 + 0.1 * np.sin(2 * np.pi * 3.25 * t), 0.01)
+    assert f[np.argmax(p)] == pytest.approx(3.25, rel=0.02)
+
+
+def test_bubble_speed_ratio_and_mass_balance():
+    mon = SlugMonitor(pipe_case())
+    liquid = bubble_train()
+    ux = np.where(liquid < 0.5, 0.13, 0.1)
+    mon.row(snapshot(liquid, ux=ux))
+    history = [{"mass_fluid": 10.0, "mass_second_fluid": 2.0},
+               {"mass_fluid": 10.0, "mass_second_fluid": 2.002}]
+    m = mon.metrics(history)
+    gas_share = (1 - liquid).mean()
+    assert m["bubble_speed_ratio"] == pytest.approx(0.13 / (0.1 + 0.03 * gas_share), rel=1e-9)
+    assert m["mass_balance_rel"] == pytest.approx(1e-3, rel=1e-6)
