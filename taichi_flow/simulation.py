@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from . import backend
-from .analysis.bubbles import contact_angle_from_droplet, laplace_errors
+from .analysis.bubbles import contact_angle_from_droplet, laplace_errors, tip_heights
 from .analysis.metrics import ghia_errors, ghia_profiles, relative_l2
 from .analysis.particles import shepard_sample
 from .analysis.references import layered_poiseuille_velocity, martin_moyce, poiseuille_velocity
@@ -94,6 +94,9 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
         metrics["profile_l2"] = layered_poiseuille_error(case, snapshot)
     if slugs is not None:
         metrics.update(slugs.metrics(history))
+    if case.analysis.rayleigh_taylor:
+        metrics["tip_positions"] = [[h["time"], h["bubble_tip"], h["spike_tip"]]
+                                    for h in history]
     if case.analysis.contact_angle is not None:
         metrics.update(contact_angle_from_droplet(snapshot, case.analysis.contact_angle.wall,
                                                   case.domain.size))
@@ -249,7 +252,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
 
     columns = SERIES_COLUMNS + (["front_x"] if case.analysis.dam_break else []) + \
         (["mass_fluid", "mass_second_fluid"] if case.second_fluid is not None else []) + \
-        (SLUG_COLUMNS if case.analysis.slugs else [])
+        (SLUG_COLUMNS if case.analysis.slugs else []) + \
+        (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else [])
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
         else None
     sample_every = to_steps(slugs.sample_interval) if slugs is not None else None
@@ -272,6 +276,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         history.append(diag)
         snap = solver.snapshot()
         extra = slugs.row(snap) if slugs is not None else {}
+        if case.analysis.rayleigh_taylor:
+            extra["bubble_tip"], extra["spike_tip"] = tip_heights(snap)
+            diag.update(extra)
         series.append({**diag, **extra, "steady_change": steady_change})
         if case.analysis.ghia is not None and case.analysis.average_last > 0 and \
                 snap["time"] >= average_from:

@@ -68,3 +68,13 @@ def contact_angle_from_droplet(snapshot: dict, wall: str, domain_size) -> dict:
     theta = float(np.degrees(np.arccos(np.clip(-cn / radius, -1.0, 1.0))))
     return {"contact_angle_deg": theta, "droplet_radius": radius,
             "interface_points": int(keep.sum())}
+
+
+def tip_heights(snapshot: dict) -> tuple[float, float]:
+    """Rayleigh–Taylor tips: (highest point of the second fluid, lowest point of ``fluid``).
+
+    With ``fluid`` heavy on top, the first is the bubble tip and the second the spike tip;
+    heights come from the phase = ½ crossings along each column.
+    """
+    pts = interface_points(snapshot)
+    return float(pts[:, 1].max()), float(pts[:, 1].min())

@@ -45,7 +45,8 @@ class Region(Strict):
     """One part of the initial second-fluid region (the region is the union of its parts).
 
     circle: ``centre``, ``radius``; box: ``lower``, ``upper`` corners; layer: everything below
-    (or, with ``above: true``, above) y = level + amplitude cos(2π x / wavelength); bubbles:
+    (or, with ``above: true``, above) y = level + amplitude cos(2π x / wavelength) (or sin with
+    ``waveform: sin``); bubbles:
     ``count`` circles of ``radius`` placed at random (reproducibly from ``seed``) inside the
     domain, apart from each other and from the walls by ``gap`` × radius.
     """
@@ -61,6 +62,7 @@ class Region(Strict):
     level: float | None = Field(None, description="m")
     amplitude: float = Field(0.0, description="m")
     wavelength: float | None = Field(None, gt=0, description="m")
+    waveform: Literal["cos", "sin"] = "cos"
     above: bool = False
 
     @model_validator(mode="after")
@@ -289,6 +291,8 @@ class Analysis(Strict):
     laplace: bool = Field(False, description="static bubble: Δp against σ/R, spurious currents")
     slugs: Slugs | None = None
     contact_angle: ContactAngle | None = None
+    rayleigh_taylor: bool = Field(False, description=(
+        "bubble and spike tip heights of the fluid/second_fluid interface per output"))
     layered_poiseuille: bool = Field(False, description=(
         "two fluids in layers between walls: u_x(y) against the two-layer analytic profile"))
 
@@ -361,7 +365,8 @@ class Case(Strict):
             raise ValueError("surface_tension: needs a second_fluid")
         elif any(getattr(self.boundaries, s).contact_angle is not None for s in SIDES):
             raise ValueError("boundaries: contact_angle needs a second_fluid")
-        elif self.analysis.laplace or self.analysis.layered_poiseuille or self.analysis.slugs:
+        elif self.analysis.laplace or self.analysis.layered_poiseuille or self.analysis.slugs \
+                or self.analysis.rayleigh_taylor or self.analysis.contact_angle:
             raise ValueError("analysis: laplace/layered_poiseuille/slugs need a second_fluid")
         if self.fluid_region is not None:
             (x0, y0), (x1, y1) = self.fluid_region

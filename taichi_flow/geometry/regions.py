@@ -70,8 +70,10 @@ def inside_second_fluid(case, x, y, circles=None) -> np.ndarray:
             inside |= (x >= region.lower[0]) & (x <= region.upper[0]) & \
                 (y >= region.lower[1]) & (y <= region.upper[1])
         elif region.shape == "layer":
-            wave = region.amplitude * np.cos(2 * np.pi * x / region.wavelength) \
-                if region.amplitude else 0.0
+            wave = 0.0
+            if region.amplitude:
+                trig = np.sin if region.waveform == "sin" else np.cos
+                wave = region.amplitude * trig(2 * np.pi * x / region.wavelength)
             inside |= (y >= region.level + wave) if region.above else \
                 (y <= region.level + wave)
     return inside

@@ -1,0 +1,101 @@
+"""Periodic gravity-driven pipe at Re 10/50/100/500 (thesis §4.4.1): regime, bubbles, run time.
+
+Runs cases/slug-periodic-re<Re>-<method>.yaml with the given overrides, prints and writes
+(benchmarks/results/slug-periodic-<method><suffix>.md) the automatically detected regime, the
+number of separate light-phase regions, the bubble-to-mixture and gas-to-liquid speed ratios,
+slug statistics, mass balance, wall time and throughput, next to the thesis' outcome. The run
+directories (frames, movie, slugs.png) go under --out.
+
+    python benchmarks/slug_periodic.py [--re 10 50 100 500] [--method lbm] [--out DIR]
+                                       [--set key=value ...] [--suffix=-reduced]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import time
+from pathlib import Path
+
+from taichi_flow.config import load_case
+from taichi_flow.simulation import InstabilityError, run
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "benchmarks" / "results"
+THESIS = {10: "3 Taylor bubbles (slug)", 50: "3 Taylor bubbles (slug)",
+          100: "3 Taylor bubbles (slug)", 500: "annular"}
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--re", type=int, nargs="+", default=[10, 50, 100, 500])
+    p.add_argument("--method", default="lbm")
+    p.add_argument("--out", type=Path, default=ROOT / "runs" / "slug-periodic")
+    p.add_argument("--set", action="append", default=[])
+    p.add_argument("--suffix", default="")
+    args = p.parse_args()
+    RESULTS.mkdir(exist_ok=True)
+    rows = []
+    for re in args.re:
+        case = load_case(ROOT / "cases" / f"slug-periodic-re{re}-{args.method}.yaml", args.set)
+        out = args.out / f"re{re}-{args.method}{args.suffix}"
+        try:
+            s = run(case, out, overwrite=True, progress=False).summary
+            status = s["status"]
+        except InstabilityError as exc:
+            s = json.loads((out / "summary.json").read_text())
+            status = f"unstable: {exc}"
+        m = s.get("metrics", {})
+        speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
+        rows.append({"re": re, "status": status, "regime": m.get("regime"),
+                     "n_light_regions": m.get("n_light_regions"),
+                     "bubble_speed_ratio": m.get("bubble_speed_ratio"),
+                     "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
+                     "slug_frequency_hz": m.get("slug_frequency_hz"),
+                     "slug_length_mean": m.get("slug_length_mean"),
+                     "mass_balance_rel": m.get("mass_balance_rel"),
+                     "t": s["simulated_time_s"], "steps": s["steps"],
+                     "wall_s": s["wall_time_s"], "speed": speed,
+                     "nodes": s.get("lbm", {}).get("nx", 0) * s.get("lbm", {}).get("ny", 0),
+                     "tau": s.get("lbm", {}).get("tau"), "thesis": THESIS.get(re)})
+        r = rows[-1]
+        print(f"Re {re:4d}: {status}, regime {r['regime']}, {r['n_light_regions']} light "
+              f"regions, U_gas/U_mix {r['bubble_speed_ratio']}, wall {r['wall_s']:.0f} s, "
+              f"{speed:.2f} {'MLUPS' if args.method == 'lbm' else 'M p-steps/s'} "
+              f"(thesis: {r['thesis']})", flush=True)
+    write(rows, args)
+
+
+def fmt(v, spec=".4g"):
+    return "—" if v is None else (format(v, spec) if isinstance(v, float) else str(v))
+
+
+def write(rows, args) -> None:
+    unit = "MLUPS" if args.method == "lbm" else "M particle-steps/s"
+    lines = [f"# Periodic slug pipe ({args.method.upper()}): regime and run time per Re\n",
+             f"- date {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, 2 cores, command "
+             f"`python benchmarks/slug_periodic.py --re {' '.join(map(str, args.re))} --method "
+             f"{args.method}{''.join(' --set ' + s for s in args.set)}"
+             f"{' --suffix=' + args.suffix if args.suffix else ''}`",
+             "- regime, regions and speeds detected by taichi_flow/analysis/slugs.py from the "
+             "final state (speeds averaged over the last quarter of the outputs); "
+             "U_gas/U_mix = mean u_x of the gas over the area-mean u_x (thesis ≈ 1.3).", "",
+             f"| Re | status | regime | light regions | U_gas/U_mix | U_gas/U_liq | slug f [Hz] "
+             f"| slug length [m] | mass balance | t [s] | steps | nodes | wall [s] | {unit} "
+             "| τ (liquid, gas) | thesis |", "|" + "---|" * 16]
+    for r in rows:
+        tau = ", ".join(f"{t:.4g}" for t in r["tau"]) if r["tau"] else "—"
+        lines.append(f"| {r['re']} | {r['status'][:60]} | {fmt(r['regime'])} | "
+                     f"{fmt(r['n_light_regions'])} | {fmt(r['bubble_speed_ratio'])} | "
+                     f"{fmt(r['gas_over_liquid_speed'])} | {fmt(r['slug_frequency_hz'])} | "
+                     f"{fmt(r['slug_length_mean'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
+                     f"{fmt(r['t'])} | {r['steps']} | {r['nodes']} | {r['wall_s']:.0f} | "
+                     f"{fmt(r['speed'], '.3g')} | {tau} | {r['thesis']} |")
+    stem = RESULTS / f"slug-periodic-{args.method}{args.suffix}"
+    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    stem.with_suffix(".json").write_text(json.dumps(rows, default=str, indent=1))
+
+
+if __name__ == "__main__":
+    main()

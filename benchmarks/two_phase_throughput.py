@@ -1,0 +1,141 @@
+"""Two-phase (colour-gradient) LBM throughput against its own memory roofline, same process.
+
+Per precision (one process each): the copy bandwidth of this machine (median over repeats of a
+9 x N x N population-field copy, read + write), then the two-phase solver on an N² periodic box
+with a bubble (surface tension on, Galilean correction on), median MLUPS over repeats. The
+roofline counts the minimum traffic of one node update: both population sets read and written
+(2 x 2 x 9 values) plus the colour field written and read once (2 values), 38 values per node.
+Single-phase scenes never reach this solver (no second fluid: the single-phase LBMSolver runs,
+see benchmarks/lbm_throughput.py).
+
+    python benchmarks/two_phase_throughput.py [--sizes 512 1024] [--precisions f32 f64]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results" / "two_phase_throughput.md"
+VALUES_PER_NODE = 38
+
+
+def make_copy(n: int):
+    import taichi as ti
+
+    @ti.kernel
+    def copy(src: ti.template(), dst: ti.template()):
+        for x in range(n):
+            for y in range(n):
+                for q in ti.static(range(9)):
+                    dst[q, x, y] = src[q, x, y]
+
+    return copy
+
+
+def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
+    import taichi as ti
+
+    from taichi_flow import backend
+    from taichi_flow.config import case_from_dict
+    from taichi_flow.lbm.two_phase import ColourGradientSolver
+
+    info = backend.init(arch="cpu", precision=precision)
+    real = backend.real()
+    nbytes = np.dtype(backend.numpy_real()).itemsize
+    rows = []
+    for n in sizes:
+        a = ti.field(real, shape=(9, n + 1, n + 64 // nbytes))
+        b = ti.field(real, shape=(9, n + 1, n + 64 // nbytes))
+
+        copy = make_copy(n)
+        copy(a, b)
+        ti.sync()
+        bw = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for _ in range(5):
+                copy(a, b)
+            ti.sync()
+            bw.append(5 * 2 * 9 * n * n * nbytes / (time.perf_counter() - t0) / 1e9)
+        case = case_from_dict({
+            "name": "throughput", "method": "lbm", "backend": {"precision": precision},
+            "domain": {"size": [1.0, 1.0]}, "fluid": {"density": 5.0, "viscosity": 0.0909},
+            "second_fluid": {"density": 1.0, "viscosity": 0.2274, "regions": [
+                {"shape": "circle", "centre": [0.5, 0.5], "radius": 0.2}]},
+            "surface_tension": 1.88,
+            "boundaries": {s: {"type": "periodic"} for s in ("left", "right", "bottom", "top")},
+            "time": {"t_end": 1.0}, "reference": {"velocity": 0.01, "length": 0.33},
+            "lbm": {"resolution": n, "tau": 1.5}, "output": {"interval": 1.0}})
+        solver = ColourGradientSolver(case)
+        solver.step(2)
+        ti.sync()
+        steps = max(2, int(2e7 / (n * n)))
+        mlups = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            solver.step(steps)
+            ti.sync()
+            mlups.append(steps * n * n / (time.perf_counter() - t0) / 1e6)
+        bw_med, ml_med = statistics.median(bw), statistics.median(mlups)
+        roof = bw_med * 1e9 / (VALUES_PER_NODE * nbytes) / 1e6
+        cache = "fits in LLC" if 2 * 2 * 9 * n * n * nbytes < 32 * 2**20 else "exceeds LLC"
+        rows.append({"precision": precision, "n": n, "bandwidth_gb_s": bw_med,
+                     "mlups": ml_med, "roofline_mlups": roof, "fraction": ml_med / roof,
+                     "cache": cache, "threads": info.threads,
+                     "mlups_spread": [min(mlups), max(mlups)]})
+        print(f"{precision} {n}²: copy {bw_med:.1f} GB/s, two-phase {ml_med:.2f} MLUPS "
+              f"(spread {min(mlups):.2f}–{max(mlups):.2f}), roofline {roof:.1f} MLUPS, "
+              f"{100 * ml_med / roof:.1f} % ({cache})", flush=True)
+    return rows
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--sizes", type=int, nargs="+", default=[512, 1024])
+    p.add_argument("--precisions", nargs="+", default=["f32", "f64"])
+    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--pass", dest="one", default=None, help=argparse.SUPPRESS)
+    args = p.parse_args()
+    if args.one:
+        print("JSON" + json.dumps(one_pass(args.one, args.sizes, args.repeats)))
+        return
+    rows = []
+    for prec in args.precisions:
+        out = subprocess.run([sys.executable, __file__, "--pass", prec, "--sizes",
+                              *map(str, args.sizes), "--repeats", str(args.repeats)],
+                             capture_output=True, text=True, check=True).stdout
+        for line in out.splitlines():
+            if line.startswith("JSON"):
+                rows += json.loads(line[4:])
+            else:
+                print(line)
+    lines = ["# Two-phase colour-gradient LBM throughput vs its memory roofline\n",
+             f"- date {time.strftime('%Y-%m-%d %H:%M')}, "
+             f"{platform.processor() or platform.machine()}, command "
+             "`python benchmarks/two_phase_throughput.py --sizes "
+             f"{' '.join(map(str, args.sizes))} --precisions {' '.join(args.precisions)}`",
+             f"- roofline = copy bandwidth / ({VALUES_PER_NODE} values × bytes per value): both "
+             "population sets read and written plus the colour field; medians of "
+             f"{args.repeats} repeats, bandwidth measured in the same process.", "",
+             "| precision | N² | cache | copy GB/s | MLUPS | roofline MLUPS | share | threads |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['precision']} | {r['n']}² | {r['cache']} | "
+                     f"{r['bandwidth_gb_s']:.1f} | {r['mlups']:.2f} | {r['roofline_mlups']:.1f} | "
+                     f"{100 * r['fraction']:.1f} % | {r['threads']} |")
+    RESULTS.write_text("\n".join(lines) + "\n")
+    print(f"wrote {RESULTS}")
+
+
+if __name__ == "__main__":
+    main()
