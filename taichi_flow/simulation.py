@@ -16,7 +16,12 @@ from pathlib import Path
 import numpy as np
 
 from . import backend
-from .analysis.bubbles import contact_angle_from_droplet, laplace_errors, tip_heights
+from .analysis.bubbles import (
+    contact_angle_from_droplet,
+    inlet_outlet_errors,
+    laplace_errors,
+    tip_heights,
+)
 from .analysis.metrics import ghia_errors, ghia_profiles, relative_l2
 from .analysis.particles import shepard_sample
 from .analysis.references import layered_poiseuille_velocity, martin_moyce, poiseuille_velocity
@@ -94,6 +99,8 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
         metrics["profile_l2"] = layered_poiseuille_error(case, snapshot)
     if slugs is not None:
         metrics.update(slugs.metrics(history))
+    if case.analysis.inlet_outlet:
+        metrics.update(inlet_outlet_errors(snapshot, case.boundaries))
     if case.analysis.rayleigh_taylor:
         metrics["tip_positions"] = [[h["time"], h["bubble_tip"], h["spike_tip"]]
                                     for h in history]

@@ -78,3 +78,55 @@ def tip_heights(snapshot: dict) -> tuple[float, float]:
     """
     pts = interface_points(snapshot)
     return float(pts[:, 1].max()), float(pts[:, 1].min())
+
+
+def _side_column(arr: np.ndarray, side: str) -> np.ndarray:
+    return {"left": arr[0], "right": arr[-1], "bottom": arr[:, 0], "top": arr[:, -1]}[side]
+
+
+def inlet_outlet_errors(snapshot: dict, boundaries) -> dict:
+    """Velocity error per phase on the velocity side and pressure error on the pressure side.
+
+    Nodes within the mixed interface (0.1 < phase < 0.9) are left out; errors are the largest
+    relative deviations over the remaining nodes of the side (thesis Tab. 4.2 check). Pressures
+    are absolute (gauge + the reference pressure of the snapshot).
+    """
+    f = snapshot["fields"]
+    phase = np.asarray(f["phase"], dtype=np.float64)
+    u = np.asarray(f["u"], dtype=np.float64)
+    p_abs = np.asarray(f["p"], dtype=np.float64) + float(snapshot.get("reference_pressure", 0))
+    rho = np.asarray(f["rho"], dtype=np.float64)
+    h = snapshot["spacing"][0]
+    out = {}
+    fluxes = {}
+    for side in ("left", "right", "bottom", "top"):
+        bc = getattr(boundaries, side)
+        ph = _side_column(phase, side)
+        if bc.type in ("velocity", "pressure"):
+            normal = 0 if side in ("left", "right") else 1
+            sign = 1.0 if side in ("left", "bottom") else -1.0  # inward
+            fluxes[bc.type] = float(sign * (_side_column(rho * u[..., normal], side)).sum() * h)
+        if bc.type == "velocity":
+            normal = 0 if side in ("left", "right") else 1
+            un = _side_column(u[..., normal], side)
+            errors = {}
+            for name, mask, target in (
+                    ("fluid", ph > 0.9, bc.velocity[normal]),
+                    ("second_fluid", ph < 0.1, (bc.second_fluid_velocity or bc.velocity)[normal])):
+                if mask.any() and target != 0:
+                    errors[name] = float(np.abs(un[mask] / target - 1.0).max())
+            for name, e in errors.items():
+                out[f"inlet_u_rel_error_{name}"] = e
+            if errors:
+                out["inlet_u_rel_error"] = max(errors.values())
+        elif bc.type == "pressure":
+            target = bc.pressure + float(snapshot.get("reference_pressure", 0))
+            pure = (ph > 0.9) | (ph < 0.1)
+            pc = _side_column(p_abs, side)
+            out["outlet_p_rel_error"] = float(np.abs(pc[pure] / target - 1.0).max())
+            out["outlet_p_rel_error_mean"] = float(abs(pc.mean() / target - 1.0))
+    if len(fluxes) == 2:  # steady state: what comes in goes out (kg/s per m of depth)
+        inflow, outflow = fluxes["velocity"], -fluxes["pressure"]
+        out.update({"mass_flux_in": inflow, "mass_flux_out": outflow,
+                    "mass_flux_balance_rel": abs(outflow - inflow) / abs(inflow)})
+    return out

@@ -92,6 +92,10 @@ class Boundary(Strict):
     velocity: Vector | None = None  # wall: tangential wall speed; velocity: imposed u (m/s)
     pressure: float | None = None  # pressure: imposed gauge pressure (Pa)
     slip: bool = False  # wall: free slip instead of no slip (SPH)
+    second_fluid_velocity: Vector | None = None  # two-phase velocity inlet: u of second_fluid
+    second_fluid_span: tuple[float, float] | None = Field(None, description=(
+        "two-phase velocity inlet: [s0, s1] in m along the side carrying second_fluid (the "
+        "rest carries fluid at `velocity`)"))
     contact_angle: float | None = Field(None, gt=0, lt=180, description=(
         "wall: static contact angle in degrees, measured through `fluid` (two-phase); "
         "default 90 (neutral)"))
@@ -120,6 +124,10 @@ class Boundaries(Strict):
                 raise ValueError(f"boundaries.{side}.pressure: only allowed with type 'pressure'")
             if bc.type in ("periodic", "pressure") and bc.velocity is not None:
                 raise ValueError(f"boundaries.{side}.velocity: not allowed with type '{bc.type}'")
+            if (bc.second_fluid_span is not None or bc.second_fluid_velocity is not None) and \
+                    bc.type != "velocity":
+                raise ValueError(f"boundaries.{side}: second_fluid_span/velocity only with "
+                                 "type 'velocity'")
             if bc.slip and bc.type != "wall":
                 raise ValueError(f"boundaries.{side}.slip: only allowed with type 'wall'")
             if bc.slip and bc.velocity is not None:
@@ -291,6 +299,8 @@ class Analysis(Strict):
     laplace: bool = Field(False, description="static bubble: Δp against σ/R, spurious currents")
     slugs: Slugs | None = None
     contact_angle: ContactAngle | None = None
+    inlet_outlet: bool = Field(False, description=(
+        "velocity error per phase at the velocity side, pressure error at the pressure side"))
     rayleigh_taylor: bool = Field(False, description=(
         "bubble and spike tip heights of the fluid/second_fluid interface per output"))
     layered_poiseuille: bool = Field(False, description=(
@@ -350,12 +360,23 @@ class Case(Strict):
             if self.method == "sph":
                 raise ValueError("second_fluid: multiphase SPH is not implemented yet (issue 5); "
                                  "two-phase cases run with method 'lbm'")
+            open_sides = []
             for side in SIDES:
                 bc = getattr(self.boundaries, side)
-                if bc.type != "periodic" and not (bc.type == "wall" and bc.velocity is None):
-                    raise ValueError(f"boundaries.{side}: two-phase LBM supports periodic sides "
-                                     "and fixed walls so far; moving walls and velocity/pressure "
-                                     "sides are not implemented for two fluids")
+                if bc.type == "wall" and bc.velocity is not None:
+                    raise ValueError(f"boundaries.{side}.velocity: moving walls are not "
+                                     "implemented for two fluids")
+                if bc.type in ("velocity", "pressure"):
+                    open_sides.append(side)
+                if bc.type == "velocity" and (bc.second_fluid_span is None) != \
+                        (bc.second_fluid_velocity is None):
+                    raise ValueError(f"boundaries.{side}: give both second_fluid_span and "
+                                     "second_fluid_velocity (or neither: fluid only)")
+            for a, b in (("left", "bottom"), ("left", "top"), ("right", "bottom"),
+                         ("right", "top")):
+                if a in open_sides and b in open_sides:
+                    raise ValueError(f"boundaries.{a}/{b}: two open sides meeting at a corner "
+                                     "are not supported; put a wall or periodic side between")
             if self.lbm.bounce_back != "halfway":
                 raise ValueError("lbm.bounce_back: two-phase LBM uses 'halfway' bounce-back")
             if self.analysis.ghia is not None or self.analysis.poiseuille:

@@ -47,6 +47,113 @@ MAGIC = 3.0 / 16.0
 _SIDE_OF = {(-1, 0): "left", (1, 0): "right", (0, -1): "bottom", (0, 1): "top"}
 
 
+_NORMAL = {"left": (1, 0), "right": (-1, 0), "bottom": (0, 1), "top": (0, -1)}
+
+
+def _index(e) -> int:
+    return lattice.E.index(tuple(e))
+
+
+def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.ndarray:
+    """(u_x, u_y, red mass fraction) in lattice units on the nodes of velocity sides."""
+    data = np.zeros((NXP, NYP, 3))
+    for side in SIDES:
+        bc = getattr(case.boundaries, side)
+        if bc.type != "velocity":
+            continue
+        along_x = side in ("bottom", "top")
+        count = nx if along_x else ny
+        coord = (np.arange(count) + 0.5) * units.dx
+        second = np.zeros(count, dtype=bool)
+        if bc.second_fluid_span is not None:
+            second = (coord >= bc.second_fluid_span[0]) & (coord <= bc.second_fluid_span[1])
+        u_first = np.array([units.velocity_to_lattice(v) for v in bc.velocity])
+        u_second = np.array([units.velocity_to_lattice(v) for v in
+                             (bc.second_fluid_velocity or bc.velocity)])
+        red = ~second if setup.red_is_fluid else second
+        values = np.where(second[:, None], u_second[None, :], u_first[None, :])
+        values = np.column_stack([values, red.astype(float)])
+        fixed = {"left": 1, "right": nx, "bottom": 1, "top": ny}[side]
+        idx = np.arange(1, count + 1)
+        if along_x:
+            data[idx, fixed] = values
+        else:
+            data[fixed, idx] = values
+    return data
+
+
+def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data,
+                hermite: bool):
+    """(on_side(x, y), close(fr, fb, x, y)) for one velocity or pressure side.
+
+    Zou & He on the colour-blind populations with inward normal n and tangent t (thesis eqs.
+    4.1.1–4.1.6 written for any side), the Hermite correction H = (Σ_k Y_k c_sk² − ⅓) ρ u_n
+    moved from the axial to the two diagonal unknowns, then all nine populations split by the
+    mass fraction Y (spec A15): from the inlet phase map on a velocity side; on a pressure side
+    from the known populations, with ρ_k = X_k p_out / c_sk² so that p = p_out exactly.
+    """
+    bc = getattr(boundaries, side)
+    n = _NORMAL[side]
+    t = (-n[1], n[0])
+    a = _index(n)
+    d_plus, d_minus = _index((n[0] + t[0], n[1] + t[1])), _index((n[0] - t[0], n[1] - t[1]))
+    t_plus, t_minus = _index(t), _index((-t[0], -t[1]))
+    dot = [lattice.EX[i] * n[0] + lattice.EY[i] * n[1] for i in range(9)]
+    along = [i for i in range(9) if dot[i] == 0]
+    outgoing = [i for i in range(9) if dot[i] < 0]
+    opp = lattice.OPP
+    cs2_r, cs2_b = setup.cs2
+    rho_r0, rho_b0 = setup.rho0
+    velocity = bc.type == "velocity"
+    p_out = setup.pressure0 + (0.0 if velocity else
+                               bc.pressure / (units.rho0 * units.velocity_scale**2))
+    fixed = {"left": 1, "right": nx, "bottom": 1, "top": ny}[side]
+    axis_x = side in ("left", "right")
+
+    @ti.func
+    def on_side(x, y):
+        return (x if ti.static(axis_x) else y) == fixed
+
+    @ti.func
+    def close(fr, fb, x, y):
+        f = fr + fb
+        known = 0.0
+        for i in ti.static(along):
+            known += f[i]
+        for i in ti.static(outgoing):
+            known += 2.0 * f[i]
+        rho, un, ut, yr = 1.0, 0.0, 0.0, 1.0
+        if ti.static(velocity):
+            d = open_data[x, y]
+            un = d[0] * n[0] + d[1] * n[1]
+            ut = d[0] * t[0] + d[1] * t[1]
+            yr = d[2]
+            rho = known / (1.0 - un)
+        else:
+            kr, kt = 0.0, 0.0
+            for i in ti.static(along + outgoing):
+                kr += fr[i]
+                kt += f[i]
+            y_known = kr / kt
+            ar, ab = y_known / rho_r0, (1.0 - y_known) / rho_b0
+            xr = ar / (ar + ab)
+            rr, rb = xr * p_out / cs2_r, (1.0 - xr) * p_out / cs2_b
+            rho = rr + rb
+            yr = rr / rho
+            un = 1.0 - known / rho
+        h = 0.0
+        if ti.static(hermite):
+            h = (yr * cs2_r + (1.0 - yr) * cs2_b - 1.0 / 3.0) * rho * un
+        shear = 0.5 * (f[t_plus] - f[t_minus])
+        f[a] = f[opp[a]] + (2.0 / 3.0) * rho * un - h
+        f[d_plus] = f[opp[d_plus]] - shear + rho * un / 6.0 + 0.5 * rho * ut + 0.5 * h
+        f[d_minus] = f[opp[d_minus]] + shear + rho * un / 6.0 - 0.5 * rho * ut + 0.5 * h
+        red = yr * f
+        return red, f - red
+
+    return on_side, close
+
+
 def geometric_wall(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, NY: int):
     """Wall ghost nodes with a contact angle (not corners): side code and cot θ_red."""
     direction = np.zeros(mask.shape, dtype=np.int8)
@@ -179,6 +286,29 @@ class ColourGradientSolver:
                         f[i] = src[OPP[i], x, y]
             return f
 
+        open_sides = [side for side in SIDES
+                      if getattr(case.boundaries, side).type in ("velocity", "pressure")]
+        if open_sides:
+            self.open_data = ti.Vector.field(3, real, shape=(NXP, NYP))
+        open_data = self.open_data if open_sides else None
+        closures = [make_zou_he(side, case.boundaries, setup, self.units, nx, ny, open_data,
+                                hermite) for side in open_sides]
+
+        @ti.func
+        def closed(fr, fb, x, y):
+            """Zou–He closure of the unknown populations on open sides (spec §8.5, A15)."""
+            for k in ti.static(range(len(closures))):
+                if closures[k][0](x, y):
+                    fr, fb = closures[k][1](fr, fb, x, y)
+            return fr, fb
+
+        @ti.func
+        def pulled(src_r: ti.template(), src_b: ti.template(), x, y):
+            fr, fb = pull(src_r, x, y), pull(src_b, x, y)
+            if ti.static(len(closures) > 0):
+                fr, fb = closed(fr, fb, x, y)
+            return fr, fb
+
         @ti.func
         def macroscopic(fr, fb):
             rr, rb = fr.sum(), fb.sum()
@@ -219,7 +349,8 @@ class ColourGradientSolver:
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
-                rr, rb, ux, uy = macroscopic(pull(src_r, x, y), pull(src_b, x, y))
+                fr_in, fb_in = pulled(src_r, src_b, x, y)
+                rr, rb, ux, uy = macroscopic(fr_in, fb_in)
                 rho_r_f[x, y] = rr
                 rho_b_f[x, y] = rb
                 ux_f[x, y] = ux
@@ -261,7 +392,8 @@ class ColourGradientSolver:
                         qx_f[x, y] = 0.0
                         qy_f[x, y] = 0.0
                 else:
-                    sx, sy = wrap(x, y)
+                    sx, sy = wrap(x, y)  # periodic copy, or zero normal gradient (open side)
+                    sx, sy = ti.min(ti.max(sx, 1), nx), ti.min(ti.max(sy, 1), ny)
                     psi_f[x, y] = psi_f[sx, sy]
                     if ti.static(hermite):
                         qx_f[x, y] = qx_f[sx, sy]
@@ -271,7 +403,8 @@ class ColourGradientSolver:
         def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
                     dst_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
-                f = pull(src_r, x, y) + pull(src_b, x, y)
+                fr_in, fb_in = pulled(src_r, src_b, x, y)
+                f = fr_in + fb_in
                 rr, rb = rho_r_f[x, y], rho_b_f[x, y]
                 ux, uy = ux_f[x, y], uy_f[x, y]
                 rho = rr + rb
@@ -354,6 +487,9 @@ class ColourGradientSolver:
             if getattr(case.boundaries, side).type == "wall":
                 mask[sl] = 1
         self.solid.from_numpy(mask)
+        if open_sides:
+            self.open_data.from_numpy(inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
+                                      .astype(self.np_real))
         if has_wetting:
             flag, targets = wetting_targets(mask, angles, setup.red_is_fluid, NX, NY)
             self.wet_flag.from_numpy(flag)
