@@ -265,3 +265,77 @@ def test_layered_poiseuille_density_ratio_100(tmp_path):
     """ρ ratio 100, μ ratio 10: L2 ≤ 2 % (measured 0.0033; 0.076 with the thesis' s_q = λω)."""
     summary = _run_case("layered-poiseuille-100-10-lbm", tmp_path)
     assert summary["metrics"]["profile_l2"] < 0.02
+
+
+def _channel_case(**extra):
+    data = {
+        "name": "channel-test", "method": "lbm", "domain": {"size": [4.0, 1.0]},
+        "fluid": {"density": 5.0, "viscosity": 0.02005},
+        "second_fluid": {"density": 1.0, "viscosity": 0.050125,
+                         "regions": [{"shape": "layer", "level": 0.5, "above": True}]},
+        "surface_tension": 9.952e-4,
+        "boundaries": {"left": {"type": "velocity", "velocity": [0.024, 0.0],
+                                "second_fluid_velocity": [0.004, 0.0],
+                                "second_fluid_span": [0.5, 1.0]},
+                       "right": {"type": "pressure", "pressure": 0.0},
+                       "bottom": {"type": "wall"}, "top": {"type": "wall"}},
+        "time": {"t_end": 1.0}, "reference": {"velocity": 0.024, "length": 1.0},
+        "lbm": {"resolution": 20, "tau": 1.19444}, "output": {"interval": 1.0}}
+    data.update(extra)
+    return case_from_dict(data)
+
+
+def test_two_phase_zou_he_imposes_velocity_and_pressure(f64):
+    """Inlet nodes carry each phase's imposed velocity, outlet nodes the imposed pressure, and
+    the split keeps the inlet phase map (spec §8.5, A15)."""
+    solver = ColourGradientSolver(_channel_case())
+    solver.step(300)
+    lf = solver.lattice_fields()
+    u = solver.units
+    heavy_u, light_u = u.velocity_to_lattice(0.024), u.velocity_to_lattice(0.004)
+    inlet = lf["ux"][0]
+    rows = np.arange(solver.ny)
+    light = (rows + 0.5) / solver.ny >= 0.5
+    np.testing.assert_allclose(inlet[~light], heavy_u, rtol=1e-10)
+    np.testing.assert_allclose(inlet[light], light_u, rtol=1e-10)
+    np.testing.assert_allclose(lf["uy"][0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(lf["p"][-1], solver.setup.pressure0, rtol=1e-10)
+    phase = solver.fluid_fraction()[0]
+    np.testing.assert_allclose(phase[~light], 1.0, atol=1e-12)
+    np.testing.assert_allclose(phase[light], 0.0, atol=1e-12)
+
+
+def test_wetting_targets_and_geometric_wall_values():
+    from taichi_flow.lbm.two_phase import geometric_wall, wetting_targets
+
+    NX, NY = 8, 6
+    mask = np.zeros((NX, NY), np.int8)
+    mask[:, 0] = mask[:, -1] = 1  # bottom and top walls
+    angles = {"bottom": 90.0, "top": 60.0}
+    flag, t = wetting_targets(mask, angles, True, NX, NY)
+    assert flag[3, 1] == 1 and flag[3, 2] == 0 and flag[3, NY - 2] == 1
+    # 90°: the two candidates are the wall tangents
+    np.testing.assert_allclose(sorted([t[3, 1][0], t[3, 1][2]]), [-1.0, 1.0], atol=1e-12)
+    np.testing.assert_allclose([t[3, 1][1], t[3, 1][3]], 0.0, atol=1e-12)
+    direction, cot = geometric_wall(mask, angles, True, NX, NY)
+    assert direction[3, 0] == 1 and direction[3, NY - 1] == 2 and direction[0, 0] == 0
+    assert cot[3, 0] == pytest.approx(0.0, abs=1e-12)
+    assert cot[3, NY - 1] == pytest.approx(1 / math.tan(math.radians(60.0)))
+
+
+@pytest.mark.validation
+def test_contact_angle_droplet_60(tmp_path):
+    """Droplet at θ = 60° (measured 62.1°; the sweep is benchmarks/contact_angle.py)."""
+    summary = _run_case("contact-angle-lbm", tmp_path)
+    assert summary["metrics"]["contact_angle_deg"] == pytest.approx(60.0, abs=3.0)
+
+
+@pytest.mark.validation
+def test_periodic_slug_pipe_forms_taylor_bubbles(tmp_path):
+    """The README main job: bubbly start coalesces into Taylor bubbles (slug regime)."""
+    summary = _run_case("slug-periodic-re50-quick-lbm", tmp_path)
+    m = summary["metrics"]
+    assert m["regime"] == "slug"
+    assert 1 <= m["n_light_regions"] <= 4
+    assert 1.0 < m["bubble_speed_ratio"] < 1.6
+    assert m["mass_balance_rel"] < 0.01
