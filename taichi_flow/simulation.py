@@ -259,6 +259,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
 
     columns = SERIES_COLUMNS + (["front_x"] if case.analysis.dam_break else []) + \
         (["mass_fluid", "mass_second_fluid"] if case.second_fluid is not None else []) + \
+        (["mass_in", "mass_out"] if case.second_fluid is not None and any(
+            getattr(case.boundaries, s).type in ("velocity", "pressure") for s in
+            ("left", "right", "bottom", "top")) else []) + \
         (SLUG_COLUMNS if case.analysis.slugs else []) + \
         (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else [])
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \

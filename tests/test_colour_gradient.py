@@ -289,7 +289,12 @@ def test_two_phase_zou_he_imposes_velocity_and_pressure(f64):
     """Inlet nodes carry each phase's imposed velocity, outlet nodes the imposed pressure, and
     the split keeps the inlet phase map (spec §8.5, A15)."""
     solver = ColourGradientSolver(_channel_case())
+    m0 = solver.diagnostics()["mass"]
     solver.step(300)
+    d = solver.diagnostics()
+    # the mass that crossed the inlet and the outlet accounts for the change of the total
+    assert d["mass_in"] > 0 and d["mass_out"] > 0
+    assert d["mass"] - m0 == pytest.approx(d["mass_in"] - d["mass_out"], rel=1e-9, abs=1e-9)
     lf = solver.lattice_fields()
     u = solver.units
     heavy_u, light_u = u.velocity_to_lattice(0.024), u.velocity_to_lattice(0.004)
@@ -339,3 +344,24 @@ def test_periodic_slug_pipe_forms_taylor_bubbles(tmp_path):
     assert 1 <= m["n_light_regions"] <= 4
     assert 1.0 < m["bubble_speed_ratio"] < 1.6
     assert m["mass_balance_rel"] < 0.01
+
+
+def test_free_slip_top_wall_gives_the_half_channel_profile(f64):
+    """One phase, no-slip bottom, free-slip top, body force: u = g(2Hy − y²)/(2ν) (specular
+    reflection at the top wall)."""
+    case = bubble_case(
+        fluid={"density": 5.0, "viscosity": 0.01},
+        second_fluid={"density": 1.0, "viscosity": 0.02,
+                      "regions": [{"shape": "layer", "level": -1.0}]},
+        surface_tension=0.0, body_force=[1e-4, 0.0],
+        boundaries={"left": {"type": "periodic"}, "right": {"type": "periodic"},
+                    "bottom": {"type": "wall"}, "top": {"type": "wall", "slip": True}},
+        reference={"velocity": 0.05, "length": 1.0},
+        lbm={"resolution": 16, "tau": 1.0})
+    solver = ColourGradientSolver(case)
+    solver.step(20000)  # ~8 viscous times of the half channel
+    snap = solver.snapshot()
+    y = snap["origin"][1] + snap["spacing"][1] * np.arange(solver.ny)
+    exact = 1e-4 * (2 * 1.0 * y - y**2) / (2 * 0.01)
+    got = snap["fields"]["u"][..., 0].mean(axis=0)
+    assert np.sqrt(((got - exact) ** 2).sum() / (exact**2).sum()) < 0.01

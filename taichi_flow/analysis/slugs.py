@@ -145,11 +145,18 @@ class SlugMonitor:
         final = self.rows[-1]
         ratio = [r["u_gas"] / r["u_mixture"] for r in tail if r["u_mixture"]]
         dp = [r["dp_over_p0"] for r in tail if r["dp_over_p0"] is not None]
-        masses = [(h["mass_fluid"], h["mass_second_fluid"]) for h in history
-                  if "mass_fluid" in h]
         balance = None
-        if len(masses) > 1:
-            m0, m1 = np.array(masses[0]), np.array(masses[-1])
+        if len(history) > 1 and "mass_in" in history[-1]:
+            # open pipe: change of the total mass against what crossed the inlet and outlet
+            first, last = history[0], history[-1]
+            crossed = (last["mass_in"] - first.get("mass_in", 0.0)) - \
+                (last["mass_out"] - first.get("mass_out", 0.0))
+            inflow = last["mass_in"] - first.get("mass_in", 0.0)
+            balance = float(abs(last["mass"] - first["mass"] - crossed) / abs(inflow)) \
+                if inflow else None
+        elif len(history) > 1 and "mass_fluid" in history[-1]:
+            m0 = np.array([history[0]["mass_fluid"], history[0]["mass_second_fluid"]])
+            m1 = np.array([history[-1]["mass_fluid"], history[-1]["mass_second_fluid"]])
             balance = float(np.max(np.abs(m1 - m0) / m0))
         return {"regime": final["regime"], "n_light_regions": final["n_light_regions"],
                 "n_slugs": final["n_slugs"],

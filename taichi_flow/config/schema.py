@@ -91,7 +91,7 @@ class Boundary(Strict):
     type: Literal["wall", "periodic", "velocity", "pressure", "open"]
     velocity: Vector | None = None  # wall: tangential wall speed; velocity: imposed u (m/s)
     pressure: float | None = None  # pressure: imposed gauge pressure (Pa)
-    slip: bool = False  # wall: free slip instead of no slip (SPH)
+    slip: bool = False  # wall: free slip instead of no slip (SPH, two-phase LBM)
     second_fluid_velocity: Vector | None = None  # two-phase velocity inlet: u of second_fluid
     second_fluid_span: tuple[float, float] | None = Field(None, description=(
         "two-phase velocity inlet: [s0, s1] in m along the side carrying second_fluid (the "
@@ -342,10 +342,11 @@ class Case(Strict):
         if self.method == "lbm":
             for side in SIDES:
                 bc = getattr(self.boundaries, side)
-                if bc.type == "open" or bc.slip:
+                if bc.type == "open" or (bc.slip and self.second_fluid is None):
                     what = "type 'open'" if bc.type == "open" else "slip: true"
                     raise ValueError(f"boundaries.{side}: {what} is implemented for method "
-                                     "'sph' only")
+                                     "'sph' only" + ("" if bc.type == "open" else
+                                                     " and two-phase LBM"))
             if self.initial_profile != "uniform" and self.second_fluid is None:
                 raise ValueError("initial_profile: 'parabolic' is implemented for two-phase "
                                  "LBM and for SPH; single-phase LBM starts uniform")

@@ -28,6 +28,7 @@ correction. Populations are SoA fields (9, NX + 2, NY + 2) with a ghost ring.
 
 
 import math
+import warnings
 
 import numpy as np
 import taichi as ti
@@ -51,7 +52,11 @@ _NORMAL = {"left": (1, 0), "right": (-1, 0), "bottom": (0, 1), "top": (0, -1)}
 
 
 def _index(e) -> int:
+    """D2Q9 index of lattice vector e (evaluated while Taichi traces a kernel)."""
     return lattice.E.index(tuple(e))
+
+
+warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "_index"')
 
 
 def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.ndarray:
@@ -80,6 +85,13 @@ def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.n
         else:
             data[fixed, idx] = values
     return data
+
+
+def side_crossing(side: str) -> tuple[list[int], list[int]]:
+    """Directions entering (e·n > 0) and leaving (e·n < 0) the domain through ``side``."""
+    n = _NORMAL[side]
+    dot = [lattice.EX[i] * n[0] + lattice.EY[i] * n[1] for i in range(9)]
+    return [i for i in range(9) if dot[i] > 0], [i for i in range(9) if dot[i] < 0]
 
 
 def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data,
@@ -265,6 +277,7 @@ class ColourGradientSolver:
         rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
         qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
         solid = self.solid
+        has_slip = any(getattr(case.boundaries, side).slip for side in SIDES)
 
         @ti.func
         def wrap(x, y):
@@ -276,20 +289,36 @@ class ColourGradientSolver:
 
         @ti.func
         def pull(src: ti.template(), x, y):
-            """Post-streaming populations of fluid node (x, y); half-way bounce-back at solids."""
+            """Post-streaming populations of fluid node (x, y): half-way bounce-back at no-slip
+            walls, specular reflection at free-slip walls (mask 2: horizontal, 3: vertical)."""
             f = ti.Vector([0.0] * 9, dt=real)
             for i in ti.static(range(9)):
                 sx, sy = wrap(x - EX[i], y - EY[i])
                 f[i] = src[i, sx, sy]
                 if ti.static(i != 0):
-                    if solid[sx, sy] != 0:
+                    kind = solid[sx, sy]
+                    if kind != 0:
                         f[i] = src[OPP[i], x, y]
+                        if ti.static(has_slip and EX[i] != 0 and EY[i] != 0):
+                            if kind == 2:  # mirror the normal (y) component
+                                ax, ay = wrap(x - EX[i], y)
+                                if solid[ax, ay] == 0:
+                                    f[i] = src[_index((EX[i], -EY[i])), ax, ay]
+                            elif kind == 3:  # mirror the normal (x) component
+                                ax, ay = wrap(x, y - EY[i])
+                                if solid[ax, ay] == 0:
+                                    f[i] = src[_index((-EX[i], EY[i])), ax, ay]
             return f
 
-        open_sides = [side for side in SIDES
-                      if getattr(case.boundaries, side).type in ("velocity", "pressure")]
+        open_sides = self.open_sides = [
+            side for side in SIDES
+            if getattr(case.boundaries, side).type in ("velocity", "pressure")]
         if open_sides:
             self.open_data = ti.Vector.field(3, real, shape=(NXP, NYP))
+            # mass carried across each open side since the start: [in, out] (lattice units)
+            self.open_flux = ti.field(ti.f64, shape=(len(open_sides), 2))
+        open_flux = self.open_flux if open_sides else None
+        crossing = [side_crossing(side) for side in open_sides]
         open_data = self.open_data if open_sides else None
         closures = [make_zou_he(side, case.boundaries, setup, self.units, nx, ny, open_data,
                                 hermite) for side in open_sides]
@@ -350,6 +379,16 @@ class ColourGradientSolver:
         def moments(src_r: ti.template(), src_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
                 fr_in, fb_in = pulled(src_r, src_b, x, y)
+                if ti.static(len(closures) > 0):  # mass bookkeeping of the open sides
+                    for k in ti.static(range(len(closures))):
+                        if closures[k][0](x, y):
+                            inflow, outflow = 0.0, 0.0
+                            for i in ti.static(crossing[k][0]):
+                                inflow += fr_in[i] + fb_in[i]
+                            for i in ti.static(crossing[k][1]):
+                                outflow += src_r[i, x, y] + src_b[i, x, y]
+                            ti.atomic_add(open_flux[k, 0], ti.cast(inflow, ti.f64))
+                            ti.atomic_add(open_flux[k, 1], ti.cast(outflow, ti.f64))
                 rr, rb, ux, uy = macroscopic(fr_in, fb_in)
                 rho_r_f[x, y] = rr
                 rho_b_f[x, y] = rb
@@ -484,8 +523,9 @@ class ColourGradientSolver:
         mask = np.zeros((NXP, NYP), dtype=np.int8)
         for side, sl in (("left", np.s_[0, :NY]), ("right", np.s_[NX - 1, :NY]),
                          ("bottom", np.s_[:NX, 0]), ("top", np.s_[:NX, NY - 1])):
-            if getattr(case.boundaries, side).type == "wall":
-                mask[sl] = 1
+            bc = getattr(case.boundaries, side)
+            if bc.type == "wall":
+                mask[sl] = (3 if side in ("left", "right") else 2) if bc.slip else 1
         self.solid.from_numpy(mask)
         if open_sides:
             self.open_data.from_numpy(inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
@@ -514,7 +554,10 @@ class ColourGradientSolver:
         return self.f[0][which], self.f[1][which]
 
     def _update_moments(self) -> None:
+        """Macroscopic fields of the current populations (no time step: fluxes not counted)."""
         self._moments(*self._pair(self._cur))
+        if self.open_sides:
+            self.open_flux.fill(0.0)
 
     # -- stepping ------------------------------------------------------------------------
     def step(self, n: int = 1) -> None:
@@ -592,12 +635,21 @@ class ColourGradientSolver:
         mass_r, mass_b = float(lf["rho_r"].sum()), float(lf["rho_b"].sum())
         mass_fluid, mass_second = (mass_r, mass_b) if self.setup.red_is_fluid else \
             (mass_b, mass_r)
+        flux = {}
+        if self.open_sides:
+            f = self.open_flux.to_numpy()
+            net = f[:, 0] - f[:, 1]
+            kinds = [getattr(self.case.boundaries, s).type for s in self.open_sides]
+            flux = {"mass_in": float(sum(v for v, k in zip(net, kinds, strict=True)
+                                         if k == "velocity")),
+                    "mass_out": float(-sum(v for v, k in zip(net, kinds, strict=True)
+                                           if k == "pressure"))}
         return {"time": self.time, "step": self.steps, "mass": mass_r + mass_b,
-                "mass_fluid": mass_fluid, "mass_second_fluid": mass_second,
+                "mass_fluid": mass_fluid, "mass_second_fluid": mass_second, **flux,
                 "kinetic_energy": float(0.5 * u.rho0 * (lf["rho"] * speed2).sum()
                                         * u.velocity_scale**2 * u.dx**2),
                 "max_speed": umax * u.velocity_scale,
-                "mach": umax / math.sqrt(min(self.setup.cs2)),
+                "mach": float(self.local_mach().max()) if finite else math.inf,
                 "min_density": float(min(lf["rho_r"].min(), lf["rho_b"].min()))
                 if finite else math.nan, "finite": finite}
 
@@ -618,12 +670,17 @@ class ColourGradientSolver:
         if rho_min <= 0:
             i, j = np.unravel_index(np.argmin(lf["rho"]), lf["rho"].shape)
             return f"negative density {rho_min:.4g} at node ({i}, {j}) at {where}; {knobs}"
-        mach = np.sqrt(lf["ux"] ** 2 + lf["uy"] ** 2) / math.sqrt(min(self.setup.cs2))
+        mach = self.local_mach()
         if mach.max() > self.case.lbm.max_mach:
             i, j = np.unravel_index(np.argmax(mach), mach.shape)
-            return (f"Mach {mach.max():.3f} (heavy-phase sound speed) > lbm.max_mach = "
+            return (f"Mach {mach.max():.3f} (local sound speed √(p/ρ)) > lbm.max_mach = "
                     f"{self.case.lbm.max_mach} at node ({i}, {j}) at {where}; {knobs}")
         return None
+
+    def local_mach(self) -> np.ndarray:
+        """|u| over the local sound speed √(p/ρ) = √(Σ_k ρ_k c_sk² / ρ) of the mixture."""
+        lf = self.lattice_fields()
+        return np.hypot(lf["ux"], lf["uy"]) / np.sqrt(lf["p"] / lf["rho"])
 
     def describe(self) -> dict:
         s = self.setup
