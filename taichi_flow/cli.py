@@ -1,4 +1,4 @@
-"""Command line: ``taichi-flow run CASE.yaml`` and ``taichi-flow info``.
+"""Command line: ``taichi-flow run CASE.yaml``, ``taichi-flow compare RUN_A RUN_B``, ``info``.
 
 Exit codes: 0 success, 2 bad case file or arguments (one clear message, no traceback),
 3 run went unstable (diagnosis printed, outputs kept), 4 output directory not empty.
@@ -47,6 +47,20 @@ def _run(args) -> int:
     return 0
 
 
+def _compare(args) -> int:
+    from .analysis.compare import compare
+
+    out = Path(args.out) if args.out else Path(args.run_b) / "compare"
+    try:
+        md = compare(Path(args.run_a), Path(args.run_b), out)
+    except (FileNotFoundError, json.JSONDecodeError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(md.read_text())
+    print(f"wrote {md} and {md.with_suffix('.png')}")
+    return 0
+
+
 def _info(_args) -> int:
     from . import backend
 
@@ -70,6 +84,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--overwrite", action="store_true", help="allow a non-empty --out directory")
     r.add_argument("--quiet", action="store_true", help="no progress output")
     r.set_defaults(func=_run)
+    c = sub.add_parser("compare", help="two run directories side by side (table + plots)")
+    c.add_argument("run_a")
+    c.add_argument("run_b")
+    c.add_argument("--out", help="output directory (default RUN_B/compare)")
+    c.set_defaults(func=_compare)
     i = sub.add_parser("info", help="Taichi version, architecture found, cores")
     i.set_defaults(func=_info)
     return p

@@ -107,3 +107,27 @@ def test_bubble_speed_ratio_and_mass_balance():
     gas_share = (1 - liquid).mean()
     assert m["bubble_speed_ratio"] == pytest.approx(0.13 / (0.1 + 0.03 * gas_share), rel=1e-9)
     assert m["mass_balance_rel"] == pytest.approx(1e-3, rel=1e-6)
+
+
+def test_compare_two_runs(tmp_path, capsys):
+    """`taichi-flow compare`: metrics side by side and overlaid series."""
+    import json
+
+    from taichi_flow.cli import main
+
+    for name, method, ratio in (("a", "lbm", 1.3), ("b", "sph", 1.2)):
+        d = tmp_path / name
+        d.mkdir()
+        (d / "summary.json").write_text(json.dumps({
+            "case": "pipe", "method": method, "status": "completed", "wall_time_s": 10.0,
+            "metrics": {"bubble_speed_ratio": ratio, "regime": "slug",
+                        "tip_positions": [[0, 1, 2]]}}))
+        (d / "series.csv").write_text("time,holdup_probe,regime\n0,1.0,slug\n1,0.5,slug\n")
+    assert main(["compare", str(tmp_path / "a"), str(tmp_path / "b"), "--out",
+                 str(tmp_path / "cmp")]) == 0
+    text = (tmp_path / "cmp" / "compare.md").read_text()
+    assert "| metrics.bubble_speed_ratio | 1.3 | 1.2 |" in text
+    assert "| metrics.regime | slug | slug |" in text
+    assert (tmp_path / "cmp" / "compare.png").stat().st_size > 1000
+    assert main(["compare", str(tmp_path / "a"), str(tmp_path / "nope")]) == 2
+    assert "no summary.json" in capsys.readouterr().err
