@@ -52,7 +52,7 @@ def main() -> None:
              "bubble tip = highest point of the light fluid, spike tip = lowest point of the "
              "heavy; Δ = |difference of the amplitude |y − 1|| relative to the finest grid. "
              "Grenier 2009 gives no tip table, so grid convergence is the check (issue 4: ≤ 2 %).",
-             "", "| t/t_g | " + " | ".join(f"bubble {n} | spike {n}" for n in args.resolutions)
+             "", "| t/t_g | " + " | ".join(f"bubble N={n} | spike N={n}" for n in args.resolutions)
              + " | " + " | ".join(f"Δ bubble {n} | Δ spike {n}" for n in args.resolutions
                                   if n != fine) + " |",
              "|" + "---|" * (1 + 2 * len(args.resolutions) + 2 * (len(args.resolutions) - 1))]
@@ -68,16 +68,16 @@ def main() -> None:
             ds = abs(tips[n][k, 2] - ref[k, 2]) / max(abs(ref[k, 2] - 1), 1e-9)
             cells += [f"{100 * db:.2f} %", f"{100 * ds:.2f} %"]
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", "| N | wall [s] | MLUPS |", "|---|---|---|"]
-    lines += [f"| {n} × {2 * n} | {w:.1f} | {m:.2f} |" for n, (w, m) in walls.items()]
+    lines += ["", "| nodes (x × y) | wall [s] | MLUPS |", "|---|---|---|"]
+    lines += [f"| {n // 2} × {n} | {w:.1f} | {m:.2f} |" for n, (w, m) in walls.items()]
     (RESULTS / "rayleigh-taylor-lbm.md").write_text("\n".join(lines) + "\n")
     fig = Figure(figsize=(6, 4.5), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     for n in args.resolutions:
-        (line,) = ax.plot(tips[n][:, 0] / T_G, tips[n][:, 1], label=f"bubble tip, {n}×{2 * n}")
+        (line,) = ax.plot(tips[n][:, 0] / T_G, tips[n][:, 1], label=f"bubble tip, {n // 2}×{n}")
         ax.plot(tips[n][:, 0] / T_G, tips[n][:, 2], ls="--", color=line.get_color(),
-                label=f"spike tip, {n}×{2 * n}")
+                label=f"spike tip, {n // 2}×{n}")
     ax.set_xlabel("t / t_g")
     ax.set_ylabel("y [m]")
     ax.grid(alpha=0.3)
