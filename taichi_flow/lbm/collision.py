@@ -8,9 +8,54 @@ is u = (Σ f_i e_i + F/2)/ρ with F = ρ g. All products with the constant matri
 """
 
 
+import warnings
+
 import taichi as ti
 
 from .lattice import CONSERVED_MOMENTS, EX, EY, MINV, M, W
+
+
+@ti.func
+def relax_moments(f, s: ti.template(), meq: ti.template(), has_force: ti.template(),
+                  m_force: ti.template(), source: ti.template(), source_moments: ti.template()):
+    """Post-collision populations f* = f + M⁻¹ Δm in the Lallemand–Luo basis (eq. 3.9.2).
+
+    Conserved moments: m = m_eq − m_F/2 (u carries F/2), so Δm = m_F for any rate; the others
+    relax, Δm_k = −s_k (m_k − m_eq,k) + (1 − s_k/2) m_F,k + C_k. ``has_force`` False compiles
+    no force (m_force is then never read); ``source`` (C) acts on the moments listed in
+    ``source_moments``. Unrolled at compile time: zero matrix entries never appear in the code.
+    """
+    delta = [0.0] * 9
+    for k in ti.static(range(9)):
+        if ti.static(k in CONSERVED_MOMENTS):
+            if ti.static(has_force):
+                delta[k] = m_force[k]
+        else:
+            m = 0.0
+            for i in ti.static(range(9)):
+                if ti.static(M[k][i] != 0):
+                    m += M[k][i] * f[i]
+            delta[k] = -s[k] * (m - meq[k])
+            if ti.static(has_force):
+                delta[k] += (1.0 - 0.5 * s[k]) * m_force[k]
+            if ti.static(k in source_moments):
+                delta[k] += source[k]
+    out = f
+    for i in ti.static(range(9)):
+        for k in ti.static(range(9)):
+            if ti.static(MINV[i][k] != 0 and (has_force or k not in CONSERVED_MOMENTS)):
+                out[i] += MINV[i][k] * delta[k]
+    return out
+
+
+def guo_moments(fx, fy, ux, uy) -> tuple:
+    """m_F = M F̄ of Guo's forcing term (spec seed-lbm §5, checked with sympy)."""
+    fu = fx * ux + fy * uy
+    return (0.0, 6.0 * fu, -6.0 * fu, fx, -fx, fy, -fy, 2.0 * (ux * fx - uy * fy),
+            ux * fy + uy * fx)
+
+
+warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "guo_moments"')
 
 
 def make_collide(collision: str, omega: float, rates: tuple, force: tuple | None, real):
@@ -58,32 +103,8 @@ def make_collide(collision: str, omega: float, rates: tuple, force: tuple | None
         # Equilibrium moments = M f_eq for the second-order equilibrium (checked in the tests).
         meq = (rho, rho * (-2.0 + 3.0 * usq), rho * (1.0 - 3.0 * usq), jx, -jx, jy, -jy,
                rho * (ux * ux - uy * uy), rho * ux * uy)
-        m_force = ti.Vector([0.0] * 9, dt=real)
-        if ti.static(has_force):
-            fx, fy = rho * gx, rho * gy
-            fu = fx * ux + fy * uy
-            m_force = ti.Vector([0.0, 6.0 * fu, -6.0 * fu, fx, -fx, fy, -fy,
-                                 2.0 * (ux * fx - uy * fy), ux * fy + uy * fx], dt=real)
-        # f* = f + M^-1 (m* - m). Conserved moments: m = m_eq - m_F/2 (u carries F/2), so
-        # m* - m = m_F for any rate; the others relax, m* - m = -s (m - m_eq) + (1 - s/2) m_F.
-        delta = [0.0] * 9
-        for k in ti.static(range(9)):
-            if ti.static(k in CONSERVED_MOMENTS):
-                if ti.static(has_force):
-                    delta[k] = m_force[k]
-            else:
-                m = 0.0
-                for i in ti.static(range(9)):
-                    if ti.static(M[k][i] != 0):
-                        m += M[k][i] * f[i]
-                delta[k] = -s[k] * (m - meq[k])
-                if ti.static(has_force):
-                    delta[k] += (1.0 - 0.5 * s[k]) * m_force[k]
-        out = f
-        for i in ti.static(range(9)):
-            for k in ti.static(range(9)):
-                if ti.static(MINV[i][k] != 0 and (has_force or k not in CONSERVED_MOMENTS)):
-                    out[i] += MINV[i][k] * delta[k]
+        out = relax_moments(f, s, meq, has_force, guo_moments(rho * gx, rho * gy, ux, uy),
+                            (), ())
         return out, rho, ux, uy
 
     if collision == "bgk":

@@ -38,8 +38,9 @@ from ..config.cgm_params import derive_colour_gradient
 from ..config.schema import SIDES
 from ..geometry.regions import second_fluid_fraction
 from . import colour, lattice
+from .collision import guo_moments, relax_moments
 from .gradient import gradient
-from .lattice import EX, EY, MINV, OPP, M
+from .lattice import EX, EY, OPP
 from .recolouring import recoloured_red_i
 from .solver import padded_extents
 from .surface_tension import amplitude, perturbation_i
@@ -249,13 +250,13 @@ class ColourGradientSolver:
         hermite = cg.galilean_correction
         energy_source = hermite and cg.energy_source
         magic_q = cg.q_rate == "magic"
+        source_moments = ((1,) if energy_source else ()) + ((7,) if hermite else ())
         q_r, q_b = colour.correction_flux_factor(alpha_r), colour.correction_flux_factor(alpha_b)
         gx, gy = setup.gravity
         has_gravity = gx != 0.0 or gy != 0.0
         sigma = setup.sigma
         has_tension = sigma > 0.0
         beta = setup.beta
-        conserved = lattice.CONSERVED_MOMENTS
 
         self.f = [[ti.field(real, shape=(9, NXP, NYP)) for _ in range(2)] for _ in range(2)]
         self._cur = 0
@@ -463,33 +464,9 @@ class ColourGradientSolver:
                     if ti.static(energy_source):
                         source[1] = 3.0 * (1.0 - 0.5 * s_kin) * (dqx + dqy)
                     source[7] = (1.0 - 0.5 * omega) * (dqx - dqy)
-                m_force = [0.0] * 9
-                if ti.static(has_gravity):
-                    fx, fy = rho * gx, rho * gy
-                    fu = fx * ux + fy * uy
-                    for k, v in ti.static(enumerate(
-                            (0.0, 6.0 * fu, -6.0 * fu, fx, -fx, fy, -fy,
-                             2.0 * (ux * fx - uy * fy), ux * fy + uy * fx))):
-                        m_force[k] = v
-                delta_m = [0.0] * 9
-                for k in ti.static(range(9)):
-                    if ti.static(k in conserved):
-                        if ti.static(has_gravity):
-                            delta_m[k] = m_force[k]
-                    else:
-                        m = 0.0
-                        for i in ti.static(range(9)):
-                            if ti.static(M[k][i] != 0):
-                                m += M[k][i] * f[i]
-                        delta_m[k] = -s[k] * (m - mr[k] - mb[k])
-                        if ti.static(has_gravity):
-                            delta_m[k] += (1.0 - 0.5 * s[k]) * m_force[k]
-                        if ti.static((energy_source and k == 1) or (hermite and k == 7)):
-                            delta_m[k] += source[k]
-                for i in ti.static(range(9)):
-                    for k in ti.static(range(9)):
-                        if ti.static(MINV[i][k] != 0 and (has_gravity or k not in conserved)):
-                            f[i] += MINV[i][k] * delta_m[k]
+                f = relax_moments(f, s, [mr[k] + mb[k] for k in ti.static(range(9))],
+                                  has_gravity, guo_moments(rho * gx, rho * gy, ux, uy), source,
+                                  source_moments)
                 cx, cy = gradient(psi_f, x, y)
                 cn = ti.sqrt(cx * cx + cy * cy)
                 if ti.static(has_wetting):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
