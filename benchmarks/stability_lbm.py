@@ -82,7 +82,7 @@ def run_cell(scene, gamma, mu_ratio, tau_light, n, steps):
                     else "Mach" if "Mach" in problem else problem[:40])
             return "unstable", done, mode
     d = solver.diagnostics()
-    return "stable", done, f"max|u| {d['max_speed']:.2g}"
+    return "stable", done, f"max speed {d['max_speed']:.2g}"
 
 
 def main() -> None:
@@ -106,7 +106,7 @@ def main() -> None:
              f"`python benchmarks/stability_lbm.py --steps {args.steps} --n {args.n}`",
              f"- {args.n}² lattice, {args.steps} steps, f64, default model options (Hermite "
              "equilibrium + C_7 source, magic q-rate, λ = 0.8, β = 0.99); τ_min = τ of the "
-             "light fluid; stable = no NaN, negative density or Mach > 0.5 (heavy-phase c_s).",
+             "light fluid; stable = no NaN, negative density or local Mach |u|/√(p/ρ) > 0.5.",
              "", "| scene | ρ ratio | μ ratio | τ_min | result | steps | note |",
              "|---|---|---|---|---|---|---|"]
     lines += [f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {r[5]} | {r[6]} |" for r in rows]
