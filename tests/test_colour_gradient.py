@@ -317,7 +317,9 @@ def test_wetting_targets_and_geometric_wall_values():
     mask = np.zeros((NX, NY), np.int8)
     mask[:, 0] = mask[:, -1] = 1  # bottom and top walls
     angles = {"bottom": 90.0, "top": 60.0}
-    flag, t = wetting_targets(mask, angles, True, NX, NY)
+    angle_map = np.full((NX, NY), np.nan)
+    angle_map[:, 0], angle_map[:, -1] = 90.0, 60.0
+    flag, t = wetting_targets(mask, angle_map, True, NX - 2, NY - 2, (True, False))
     assert flag[3, 1] == 1 and flag[3, 2] == 0 and flag[3, NY - 2] == 1
     # 90°: the two candidates are the wall tangents
     np.testing.assert_allclose(sorted([t[3, 1][0], t[3, 1][2]]), [-1.0, 1.0], atol=1e-12)
@@ -365,3 +367,25 @@ def test_free_slip_top_wall_gives_the_half_channel_profile(f64):
     exact = 1e-4 * (2 * 1.0 * y - y**2) / (2 * 0.01)
     got = snap["fields"]["u"][..., 0].mean(axis=0)
     assert np.sqrt(((got - exact) ** 2).sum() / (exact**2).sum()) < 0.01
+
+
+def test_solid_box_inside_the_domain(f64):
+    """A wetting solid box in a periodic two-phase box: masses conserved, no flow inside the
+    solid, wetting targets on the fluid nodes around it."""
+    case = bubble_case(solids=[{"lower": [0.4, 0.1], "upper": [0.6, 0.3], "contact_angle": 45}],
+                       second_fluid={"density": 1.0, "viscosity": 0.2274, "regions": [
+                           {"shape": "layer", "level": 0.5, "above": True}]})
+    solver = ColourGradientSolver(case)
+    d0 = solver.diagnostics()
+    solver.step(200)
+    d1 = solver.diagnostics()
+    assert d1["mass_fluid"] == pytest.approx(d0["mass_fluid"], rel=1e-12)
+    assert d1["mass_second_fluid"] == pytest.approx(d0["mass_second_fluid"], rel=1e-12)
+    snap = solver.snapshot()
+    solid = snap["fields"]["solid"]
+    assert solid.sum() == 7 * 6  # cells with centres inside the box at 32²
+    assert np.abs(snap["fields"]["u"][solid]).max() == 0.0
+    assert np.isfinite(snap["fields"]["u"][~solid]).all()
+    assert solver.stability_problem() is None
+    flags = solver.wet_flag.to_numpy()[1:solver.nx + 1, 1:solver.ny + 1].astype(bool)
+    assert flags.sum() == 2 * (7 + 6) + 4  # the ring of fluid nodes around the box

@@ -81,6 +81,22 @@ class Region(Strict):
         return self
 
 
+class Solid(Strict):
+    """A solid box inside the domain (no-slip, half-way bounce-back), optionally wetting."""
+
+    lower: Vector
+    upper: Vector
+    contact_angle: float | None = Field(None, gt=0, lt=180, description=(
+        "degrees, measured through `fluid`; default 90 (neutral)"))
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if not all(a < b for a, b in zip(self.lower, self.upper, strict=True)):
+            raise ValueError(f"solids: lower {list(self.lower)} must be below and left of upper "
+                             f"{list(self.upper)}")
+        return self
+
+
 class SecondFluid(Fluid):
     """The other phase of a two-phase case and where it starts."""
 
@@ -288,6 +304,13 @@ class ContactAngle(Strict):
     wall: Literal["bottom", "top", "left", "right"] = "bottom"
 
 
+class CapillaryRise(Strict):
+    """Meniscus heights in two vertical channels (x ranges) against Jurin's law."""
+
+    gap: tuple[float, float] = Field(description="[x0, x1] of the narrow channel, m")
+    outer: tuple[float, float] = Field(description="[x0, x1] of the other channel, m")
+
+
 class Analysis(Strict):
     ghia: Ghia | None = None
     average_last: float = Field(0.0, ge=0, description=(
@@ -301,6 +324,7 @@ class Analysis(Strict):
     contact_angle: ContactAngle | None = None
     inlet_outlet: bool = Field(False, description=(
         "velocity error per phase at the velocity side, pressure error at the pressure side"))
+    capillary_rise: CapillaryRise | None = None
     rayleigh_taylor: bool = Field(False, description=(
         "bubble and spike tip heights of the fluid/second_fluid interface per output"))
     layered_poiseuille: bool = Field(False, description=(
@@ -316,6 +340,7 @@ class Case(Strict):
     fluid: Fluid
     second_fluid: SecondFluid | None = None
     surface_tension: float = Field(0.0, ge=0, description="N/m between fluid and second_fluid")
+    solids: list[Solid] = Field(default_factory=list, description="solid boxes in the domain")
     body_force: Vector = (0.0, 0.0)
     boundaries: Boundaries
     initial_velocity: Vector = (0.0, 0.0)
@@ -390,6 +415,10 @@ class Case(Strict):
         elif self.analysis.laplace or self.analysis.layered_poiseuille or self.analysis.slugs \
                 or self.analysis.rayleigh_taylor or self.analysis.contact_angle:
             raise ValueError("analysis: laplace/layered_poiseuille/slugs need a second_fluid")
+        if self.solids and (self.method != "lbm" or self.second_fluid is None):
+            raise ValueError("solids: implemented for two-phase LBM so far")
+        if self.analysis.capillary_rise is not None and self.second_fluid is None:
+            raise ValueError("analysis.capillary_rise: needs a second_fluid")
         if self.fluid_region is not None:
             (x0, y0), (x1, y1) = self.fluid_region
             lx, ly = self.domain.size

@@ -183,41 +183,94 @@ def geometric_wall(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, 
     return direction, cot
 
 
-def wetting_targets(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, NY: int):
-    """Per fluid node next to a wall with a contact angle: flag and the two candidate colour-
+def solid_mask(case, nx: int, ny: int, NXP: int, NYP: int, dx: float):
+    """Solid codes on the padded lattice (1 no-slip, 2/3 free-slip horizontal/vertical wall) and
+    the contact angle of each solid node (NaN: neutral). Wall sides fill the ghost ring; solid
+    boxes fill the interior nodes whose centres they contain."""
+    NX, NY = nx + 2, ny + 2
+    mask = np.zeros((NXP, NYP), dtype=np.int8)
+    angle = np.full((NXP, NYP), np.nan)
+    for side, sl in (("left", np.s_[0, :NY]), ("right", np.s_[NX - 1, :NY]),
+                     ("bottom", np.s_[:NX, 0]), ("top", np.s_[:NX, NY - 1])):
+        bc = getattr(case.boundaries, side)
+        if bc.type == "wall":
+            mask[sl] = (3 if side in ("left", "right") else 2) if bc.slip else 1
+            if bc.contact_angle is not None:
+                angle[sl] = bc.contact_angle
+    xc = (np.arange(nx) + 0.5) * dx
+    yc = (np.arange(ny) + 0.5) * dx
+    X, Y = np.meshgrid(xc, yc, indexing="ij")
+    for box in case.solids:
+        inside = (X >= box.lower[0]) & (X <= box.upper[0]) & (Y >= box.lower[1]) & \
+            (Y <= box.upper[1])
+        mask[1:nx + 1, 1:ny + 1][inside] = 1
+        if box.contact_angle is not None:
+            angle[1:nx + 1, 1:ny + 1][inside] = box.contact_angle
+    return mask, angle
+
+
+def _wrapped(a: np.ndarray, nx: int, ny: int, periodic: tuple[bool, bool]) -> np.ndarray:
+    """Copy of a padded array whose periodic ghost columns/rows hold the opposite interior."""
+    a = a.copy()
+    if periodic[0]:
+        a[0, :ny + 2], a[nx + 1, :ny + 2] = a[nx, :ny + 2], a[1, :ny + 2]
+    if periodic[1]:
+        a[:nx + 2, 0], a[:nx + 2, ny + 1] = a[:nx + 2, ny], a[:nx + 2, 1]
+    return a
+
+
+def solid_nodes_next_to_fluid(mask: np.ndarray, nx: int, ny: int) -> np.ndarray:
+    """(k, 2) padded indices of interior solid nodes with at least one fluid neighbour."""
+    inner = np.s_[1:nx + 1, 1:ny + 1]
+    solid = mask != 0
+    touching = np.zeros_like(solid)
+    for i in range(1, 9):
+        neighbour_fluid = ~np.roll(solid, shift=(-lattice.EX[i], -lattice.EY[i]), axis=(0, 1))
+        touching |= neighbour_fluid
+    keep = np.zeros_like(solid)
+    keep[inner] = solid[inner] & touching[inner]
+    return np.argwhere(keep).astype(np.int32)
+
+
+def wetting_targets(mask: np.ndarray, angle: np.ndarray, red_is_fluid: bool, nx: int, ny: int,
+                    periodic: tuple[bool, bool] = (False, False)):
+    """Per fluid node next to a solid with a contact angle: flag and the two candidate colour-
     gradient directions n1, n2 (thesis eqs. 3.12.28-3.12.31; spec §7.9, A13).
 
-    The wall normal n^s = −Σ_{solid i} w_i e_i / |…| points from the wall into the fluid. The
-    thesis' θ is measured through the blue (ψ = −1) phase; case angles are through ``fluid``,
-    so θ_blue = 180° − θ when ``fluid`` is red.
+    The solid normal n^s = −Σ_{solid i} w_i e_i / |…| points from the solid into the fluid; θ is
+    the mean angle of the neighbouring solids that have one. The thesis' θ is measured through the
+    blue (ψ = −1) phase; case angles are through ``fluid``, so θ_blue = 180° − θ when ``fluid``
+    is red.
     """
-    flag = np.zeros(mask.shape, dtype=np.int8)
-    targets = np.zeros(mask.shape + (4,))
-    ring = {(x, y) for x in (1, NX - 2) for y in range(1, NY - 1)} | \
-        {(x, y) for y in (1, NY - 2) for x in range(1, NX - 1)}  # walls are domain sides
-    for x, y in sorted(ring):
-        ns, thetas = np.zeros(2), []
-        for i in range(1, 9):
-            ex, ey = lattice.EX[i], lattice.EY[i]
-            if mask[x + ex, y + ey]:
-                ns -= lattice.W[i] * np.array([ex, ey])
-                for key in ((ex, 0), (0, ey)):
-                    side = _SIDE_OF.get(key)
-                    if side and angles.get(side) is not None and \
-                            mask[x + key[0], y + key[1]]:
-                        thetas.append(angles[side])
-        if not thetas or not ns.any():
-            continue
-        theta = np.radians(np.mean(thetas))
-        if red_is_fluid:
-            theta = np.pi - theta
-        nx_, ny_ = ns / np.linalg.norm(ns)
-        c, s = np.cos(theta), np.sin(theta)
-        flag[x, y] = 1
-        targets[x, y] = (nx_ * c - ny_ * s, ny_ * c + nx_ * s,
-                         nx_ * c + ny_ * s, ny_ * c - nx_ * s)
-    return flag, targets
+    solid = mask != 0
+    wrapped_solid = _wrapped(solid, nx, ny, periodic)
+    wrapped_angle = _wrapped(angle, nx, ny, periodic)
 
+    def shift(a, i):  # a(x + e_i)
+        return np.roll(a, shift=(-lattice.EX[i], -lattice.EY[i]), axis=(0, 1))
+
+    ns = np.zeros(mask.shape + (2,))
+    theta_sum, count = np.zeros(mask.shape), np.zeros(mask.shape)
+    for i in range(1, 9):
+        nb = shift(wrapped_solid, i)
+        ns -= lattice.W[i] * nb[..., None] * np.array([lattice.EX[i], lattice.EY[i]])
+        a = shift(wrapped_angle, i)
+        has = nb & np.isfinite(a)
+        theta_sum += np.where(has, a, 0.0)
+        count += has
+    norm = np.linalg.norm(ns, axis=-1)
+    interior = np.zeros_like(solid)
+    interior[1:nx + 1, 1:ny + 1] = True
+    flag = (interior & ~solid & (count > 0) & (norm > 0)).astype(np.int8)
+    theta = np.radians(np.where(count > 0, theta_sum / np.maximum(count, 1), 90.0))
+    if red_is_fluid:
+        theta = np.pi - theta
+    n = ns / np.maximum(norm, 1e-30)[..., None]
+    c, s = np.cos(theta), np.sin(theta)
+    targets = np.stack([n[..., 0] * c - n[..., 1] * s, n[..., 1] * c + n[..., 0] * s,
+                        n[..., 0] * c + n[..., 1] * s, n[..., 1] * c - n[..., 0] * s], axis=-1)
+    targets[flag == 0] = 0.0
+    return flag, targets
 
 
 class ColourGradientSolver:
@@ -263,8 +316,19 @@ class ColourGradientSolver:
         names = ("rho_r", "rho_b", "ux", "uy", "psi") + (("qx", "qy") if hermite else ())
         self.fields = {n: ti.field(real, shape=(NXP, NYP)) for n in names}
         self.solid = ti.field(ti.i8, shape=(NXP, NYP))
+        mask, angle_map = solid_mask(case, nx, ny, NXP, NYP, self.units.dx)
+        self.interior_solid = mask[1:nx + 1, 1:ny + 1] != 0
+        has_interior = bool(self.interior_solid.any())
+        # interior solid nodes next to fluid: ψ is extrapolated there every step (eq. 3.12.27)
+        boundary_solids = solid_nodes_next_to_fluid(mask, nx, ny) if has_interior else \
+            np.zeros((0, 2), dtype=np.int32)
+        n_boundary_solids = max(1, len(boundary_solids))
+        self.boundary_solids = ti.Vector.field(2, ti.i32, shape=n_boundary_solids)
+        if len(boundary_solids):
+            self.boundary_solids.from_numpy(boundary_solids)
+        boundary_solids_f = self.boundary_solids
         angles = {side: getattr(case.boundaries, side).contact_angle for side in SIDES}
-        has_wetting = any(a is not None for a in angles.values())
+        has_wetting = bool(np.isfinite(angle_map).any())
         geometric = cg.wetting == "geometric"
         if has_wetting:  # gradient re-orientation targets n1, n2 at wall-adjacent fluid nodes
             self.wet_flag = ti.field(ti.i8, shape=(NXP, NYP))
@@ -352,6 +416,19 @@ class ColourGradientSolver:
             return rr, rb, jx / rho, jy / rho
 
         @ti.func
+        def extrapolate_psi(x, y):
+            """Eq. 3.12.27: w-weighted mean of ψ over the fluid neighbours (neutral wetting)."""
+            num, den = 0.0, 0.0
+            for i in ti.static(range(1, 9)):
+                ax, ay = x + EX[i], y + EY[i]
+                if 0 <= ax < NX and 0 <= ay < NY:
+                    sx, sy = wrap(ax, ay)
+                    if solid[sx, sy] == 0 and 1 <= sx <= nx and 1 <= sy <= ny:
+                        num += lattice.W[i] * psi_f[sx, sy]
+                        den += lattice.W[i]
+            return ti.select(den > 0, num / ti.max(den, 1e-30), 0.0)
+
+        @ti.func
         def fluid_psi(x, y, fallback):
             """ψ at (x, y) wrapped; ``fallback`` where that node is solid."""
             sx, sy = wrap(x, y)
@@ -379,6 +456,9 @@ class ColourGradientSolver:
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
+                if ti.static(has_interior):
+                    if solid[x, y] != 0:
+                        continue
                 fr_in, fb_in = pulled(src_r, src_b, x, y)
                 if ti.static(len(closures) > 0):  # mass bookkeeping of the open sides
                     for k in ti.static(range(len(closures))):
@@ -411,19 +491,7 @@ class ColourGradientSolver:
                 else:
                     x, y = NX - 1, k - 2 * NX - NY
                 if solid[x, y] != 0:
-                    # eq. 3.12.27: w-weighted mean of the fluid neighbours (neutral wetting)
-                    num, den = 0.0, 0.0
-                    for i in ti.static(range(1, 9)):
-                        ax, ay = x + EX[i], y + EY[i]
-                        if 1 <= ax <= nx and 1 <= ay <= ny:
-                            num += lattice.W[i] * psi_f[ax, ay]
-                            den += lattice.W[i]
-                        elif 0 <= ax < NX and 0 <= ay < NY:
-                            sx, sy = wrap(ax, ay)
-                            if solid[sx, sy] == 0:
-                                num += lattice.W[i] * psi_f[sx, sy]
-                                den += lattice.W[i]
-                    psi_f[x, y] = ti.select(den > 0, num / ti.max(den, 1e-30), 0.0)
+                    psi_f[x, y] = extrapolate_psi(x, y)
                     if ti.static(has_wetting and geometric):
                         d = wall_dir[x, y]
                         if d != 0:
@@ -438,11 +506,21 @@ class ColourGradientSolver:
                     if ti.static(hermite):
                         qx_f[x, y] = qx_f[sx, sy]
                         qy_f[x, y] = qy_f[sx, sy]
+            if ti.static(has_interior):
+                for k in range(n_boundary_solids):
+                    p = boundary_solids_f[k]
+                    psi_f[p[0], p[1]] = extrapolate_psi(p[0], p[1])
+                    if ti.static(hermite):
+                        qx_f[p[0], p[1]] = 0.0
+                        qy_f[p[0], p[1]] = 0.0
 
         @ti.kernel
         def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
                     dst_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
+                if ti.static(has_interior):
+                    if solid[x, y] != 0:
+                        continue
                 fr_in, fb_in = pulled(src_r, src_b, x, y)
                 f = fr_in + fb_in
                 rr, rb = rho_r_f[x, y], rho_b_f[x, y]
@@ -497,18 +575,13 @@ class ColourGradientSolver:
                                                                   uy[x, y], hermite)
 
         self._moments, self._collide = moments, collide
-        mask = np.zeros((NXP, NYP), dtype=np.int8)
-        for side, sl in (("left", np.s_[0, :NY]), ("right", np.s_[NX - 1, :NY]),
-                         ("bottom", np.s_[:NX, 0]), ("top", np.s_[:NX, NY - 1])):
-            bc = getattr(case.boundaries, side)
-            if bc.type == "wall":
-                mask[sl] = (3 if side in ("left", "right") else 2) if bc.slip else 1
         self.solid.from_numpy(mask)
         if open_sides:
             self.open_data.from_numpy(inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
                                       .astype(self.np_real))
         if has_wetting:
-            flag, targets = wetting_targets(mask, angles, setup.red_is_fluid, NX, NY)
+            flag, targets = wetting_targets(mask, angle_map, setup.red_is_fluid, nx, ny,
+                                            self.periodic)
             self.wet_flag.from_numpy(flag)
             self.wet_n.from_numpy(targets.astype(self.np_real))
             direction, cot = geometric_wall(mask, angles, setup.red_is_fluid, NX, NY)
@@ -566,6 +639,8 @@ class ColourGradientSolver:
             crop = np.s_[1:self.nx + 1, 1:self.ny + 1]
             out = {n: self.fields[n].to_numpy()[crop].astype(np.float64)
                    for n in ("rho_r", "rho_b", "ux", "uy", "psi")}
+            for n in out:  # solid nodes hold no fluid
+                out[n][self.interior_solid] = 0.0
             out["rho"] = out["rho_r"] + out["rho_b"]
             cs2r, cs2b = self.setup.cs2
             out["p"] = out["rho_r"] * cs2r + out["rho_b"] * cs2b
@@ -585,7 +660,8 @@ class ColourGradientSolver:
         lf = self.lattice_fields()
         r0, b0 = self.setup.rho0
         a, b = lf["rho_r"] / r0, lf["rho_b"] / b0
-        red = a / (a + b)
+        with np.errstate(invalid="ignore"):
+            red = np.where(self.interior_solid, np.nan, a / (a + b))
         return red if self.setup.red_is_fluid else 1.0 - red
 
     def snapshot(self) -> dict:
@@ -601,7 +677,9 @@ class ColourGradientSolver:
                           for side in SIDES},
                 "fields": {"rho": lf["rho"] * u.rho0,
                            "p": (lf["p"] - self.setup.pressure0) * scale, "u": vel,
-                           "phase": self.fluid_fraction()}}
+                           "phase": self.fluid_fraction(),
+                           **({"solid": self.interior_solid} if self.interior_solid.any()
+                              else {})}}
 
     def diagnostics(self) -> dict:
         lf = self.lattice_fields()
@@ -627,7 +705,8 @@ class ColourGradientSolver:
                                         * u.velocity_scale**2 * u.dx**2),
                 "max_speed": umax * u.velocity_scale,
                 "mach": float(self.local_mach().max()) if finite else math.inf,
-                "min_density": float(min(lf["rho_r"].min(), lf["rho_b"].min()))
+                "min_density": float(min(lf["rho_r"][~self.interior_solid].min(),
+                                         lf["rho_b"][~self.interior_solid].min()))
                 if finite else math.nan, "finite": finite}
 
     def stability_problem(self) -> str | None:
@@ -643,9 +722,10 @@ class ColourGradientSolver:
                 i, j = np.argwhere(bad)[0]
                 return (f"{name} is NaN/Inf at {where}, first at node ({i}, {j}) (x = "
                         f"{(i + 0.5) * dx:.4g} m, y = {(j + 0.5) * dx:.4g} m); {knobs}")
-        rho_min = lf["rho"].min()
+        rho = np.where(self.interior_solid, np.inf, lf["rho"])
+        rho_min = rho.min()
         if rho_min <= 0:
-            i, j = np.unravel_index(np.argmin(lf["rho"]), lf["rho"].shape)
+            i, j = np.unravel_index(np.argmin(rho), rho.shape)
             return f"negative density {rho_min:.4g} at node ({i}, {j}) at {where}; {knobs}"
         mach = self.local_mach()
         if mach.max() > self.case.lbm.max_mach:
@@ -657,7 +737,11 @@ class ColourGradientSolver:
     def local_mach(self) -> np.ndarray:
         """|u| over the local sound speed √(p/ρ) = √(Σ_k ρ_k c_sk² / ρ) of the mixture."""
         lf = self.lattice_fields()
-        return np.hypot(lf["ux"], lf["uy"]) / np.sqrt(lf["p"] / lf["rho"])
+        fluid = ~self.interior_solid
+        mach = np.zeros_like(lf["rho"])
+        mach[fluid] = np.hypot(lf["ux"][fluid], lf["uy"][fluid]) / np.sqrt(
+            lf["p"][fluid] / lf["rho"][fluid])
+        return mach
 
     def describe(self) -> dict:
         s = self.setup
