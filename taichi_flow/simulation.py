@@ -17,6 +17,7 @@ import numpy as np
 
 from . import backend
 from .analysis.bubbles import (
+    capillary_rise_errors,
     contact_angle_from_droplet,
     inlet_outlet_errors,
     laplace_errors,
@@ -99,6 +100,8 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
         metrics["profile_l2"] = layered_poiseuille_error(case, snapshot)
     if slugs is not None:
         metrics.update(slugs.metrics(history))
+    if case.analysis.capillary_rise is not None:
+        metrics.update(capillary_rise_errors(snapshot, case))
     if case.analysis.inlet_outlet:
         metrics.update(inlet_outlet_errors(snapshot, case.boundaries))
     if case.analysis.rayleigh_taylor:

@@ -130,3 +130,35 @@ def inlet_outlet_errors(snapshot: dict, boundaries) -> dict:
         out.update({"mass_flux_in": inflow, "mass_flux_out": outflow,
                     "mass_flux_balance_rel": abs(outflow - inflow) / abs(inflow)})
     return out
+
+
+def meniscus_height(snapshot: dict, x: float) -> float:
+    """Height of the highest phase = ½ crossing (fluid below, second fluid above) in the grid
+    column nearest to x."""
+    phase = np.asarray(snapshot["fields"]["phase"], dtype=np.float64)
+    (x0, y0), (dx, dy) = snapshot["origin"], snapshot["spacing"]
+    col = phase[int(round((x - x0) / dx))]
+    below, above = col[:-1], col[1:]
+    j = np.nonzero((below >= 0.5) & (above < 0.5))[0]
+    if len(j) == 0:
+        return float("nan")
+    j = j[-1]
+    return float(y0 + dy * (j + (below[j] - 0.5) / (below[j] - above[j])))
+
+
+def capillary_rise_errors(snapshot: dict, case) -> dict:
+    """Meniscus heights at the centres of the narrow and the outer channel against Jurin's law:
+    Δh = 2σ cos θ / (Δρ g) (1/D_gap − 1/D_outer), θ of the solids (through `fluid`)."""
+    cr = case.analysis.capillary_rise
+    theta = next(s.contact_angle for s in case.solids if s.contact_angle is not None)
+    d_gap, d_out = cr.gap[1] - cr.gap[0], cr.outer[1] - cr.outer[0]
+    h_gap = meniscus_height(snapshot, 0.5 * (cr.gap[0] + cr.gap[1]))
+    h_out = meniscus_height(snapshot, 0.5 * (cr.outer[0] + cr.outer[1]))
+    drho = case.fluid.density - case.second_fluid.density
+    g = float(np.hypot(*case.body_force))
+    jurin = 2 * case.surface_tension * np.cos(np.radians(theta)) / (drho * g)
+    expected = jurin * (1 / d_gap - 1 / d_out)
+    return {"capillary_height_gap": h_gap, "capillary_height_outer": h_out,
+            "capillary_rise": h_gap - h_out, "jurin_rise": float(expected),
+            "jurin_height_gap": float(jurin / d_gap),
+            "jurin_rel_error": float(abs(h_gap - h_out - expected) / abs(expected))}
