@@ -1,8 +1,8 @@
 # Capillary rise between two vertical plates (thesis §4.3.4; the thesis' density ratio 1 makes
 # Jurin's law degenerate, so here the wetting fluid is twice as dense: Δρ = 1 kg/m³). Periodic
-# box 10 cm x 6 cm, no-slip top and bottom; plates 2.5 mm thick from y = 1 cm to the top wall,
-# one of them across the periodic seam, leaving a 2 cm gap and a 7.5 cm outer channel. The
-# wetting `fluid` starts below y = 2 cm. Both channels rise by Jurin's law
+# box 10 cm x 6 cm, no-slip top and bottom; plates 2.5 mm thick from y = 1 cm to 5 cm (the gas
+# above the channels is connected), one of them across the periodic seam, leaving a 2 cm gap and a
+# 7.5 cm outer channel. The wetting `fluid` starts below y = 2 cm. Both channels rise by Jurin's law
 # H = 2σ cos θ / (Δρ g D); the analysis compares the difference of the two meniscus heights with
 # 2σ cos θ / (Δρ g) (1/D_gap − 1/D_outer) (= 7.3 mm at θ = 60°, 14.7 nodes). Lattice values: σ =
 # 0.01, g = 1.25e-5, τ = 1 in both fluids (equal dynamic viscosities), 200 x 120 nodes.
@@ -18,9 +18,9 @@ second_fluid:
 surface_tension: 1.3889e-5
 body_force: [0.0, -0.069444]
 solids:
-  - {lower: [0.0, 0.01], upper: [0.00125, 0.06], contact_angle: 60.0}
-  - {lower: [0.09875, 0.01], upper: [0.1, 0.06], contact_angle: 60.0}
-  - {lower: [0.02125, 0.01], upper: [0.02375, 0.06], contact_angle: 60.0}
+  - {lower: [0.0, 0.01], upper: [0.00125, 0.05], contact_angle: 60.0}
+  - {lower: [0.09875, 0.01], upper: [0.1, 0.05], contact_angle: 60.0}
+  - {lower: [0.02125, 0.01], upper: [0.02375, 0.05], contact_angle: 60.0}
 boundaries:
   left: {type: periodic}
   right: {type: periodic}

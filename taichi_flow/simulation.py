@@ -266,7 +266,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             getattr(case.boundaries, s).type in ("velocity", "pressure") for s in
             ("left", "right", "bottom", "top")) else []) + \
         (SLUG_COLUMNS if case.analysis.slugs else []) + \
-        (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else [])
+        (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else []) + \
+        (["capillary_height_gap", "capillary_height_outer"] if case.analysis.capillary_rise
+         else [])
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
         else None
     sample_every = to_steps(slugs.sample_interval) if slugs is not None else None
@@ -292,6 +294,10 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         if case.analysis.rayleigh_taylor:
             extra["bubble_tip"], extra["spike_tip"] = tip_heights(snap)
             diag.update(extra)
+        if case.analysis.capillary_rise is not None:
+            rise = capillary_rise_errors(snap, case)
+            extra.update({k: rise[k] for k in ("capillary_height_gap",
+                                               "capillary_height_outer")})
         series.append({**diag, **extra, "steady_change": steady_change})
         if case.analysis.ghia is not None and case.analysis.average_last > 0 and \
                 snap["time"] >= average_from:

@@ -152,6 +152,9 @@ def test_case_keys_and_parameters():
     assert s.tau[0] == pytest.approx(1.5)
     # measured viscosity law: μ = p0 (τ − ½) in both phases, so the μ ratio is (τ_h−½)/(τ_l−½)
     assert (s.tau[0] - 0.5) / (s.tau[1] - 0.5) == pytest.approx(5 * 0.09095 / 0.2274, rel=1e-9)
+    scaled = derive_colour_gradient(bubble_case(
+        "lbm.resolution=100", "lbm.colour_gradient.beta_reference_resolution=60"))
+    assert scaled.beta == pytest.approx(0.7194, abs=1e-4)  # thesis eq. 4.3.3 (spec: 0.7194)
     literal = derive_colour_gradient(bubble_case("lbm.colour_gradient.viscosity_law="
                                                  "thesis_literal"))
     assert literal.tau[0] == pytest.approx(1.5)

@@ -745,13 +745,14 @@ class ColourGradientSolver:
 
     def describe(self) -> dict:
         s = self.setup
-        return {"model": "colour_gradient", "nx": self.nx, "ny": self.ny, "dx": self.units.dx,
+        # the case's colour_gradient keys first: derived values (the scaled β) override them
+        return {**self.case.lbm.colour_gradient.model_dump(),
+                "model": "colour_gradient", "nx": self.nx, "ny": self.ny, "dx": self.units.dx,
                 "dt": self.units.dt, "density_ratio": s.rho0[0] / s.rho0[1],
                 "heavy": "fluid" if s.red_is_fluid else "second_fluid",
                 "alpha": list(s.alpha), "cs2": list(s.cs2), "tau": list(s.tau),
                 "sigma_lattice": s.sigma, "beta": s.beta,
                 "gravity_lattice": list(s.gravity),
-                **self.case.lbm.colour_gradient.model_dump(),
                 "periodic": list(self.periodic),
                 "walls": [side for side in SIDES
                           if getattr(self.case.boundaries, side).type == "wall"]}
