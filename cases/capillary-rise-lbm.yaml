@@ -26,8 +26,8 @@ boundaries:
   right: {type: periodic}
   bottom: {type: wall}
   top: {type: wall}
-time: {t_end: 15.0}
+time: {t_end: 60.0}
 reference: {velocity: 0.005, length: 0.02}
 lbm: {resolution: 120, tau: 1.0}
-output: {interval: 1.0, frame_quantity: phase, streamlines: false}
+output: {interval: 2.0, frame_quantity: phase, streamlines: false}
 analysis: {capillary_rise: {gap: [0.00125, 0.02125], outer: [0.02375, 0.09875]}}
