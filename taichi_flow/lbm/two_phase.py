@@ -2,14 +2,17 @@
 
 Per step (spec §7.0, A17), two parallel loops over the nodes:
 
-1. ``moments``: pull-stream both colours (half-way bounce-back at walls, modular wrap on periodic
-   axes), ρ_r, ρ_b, u = (Σ f e + F/2)/ρ with F = ρ g (Guo), ψ, the correction flux
-   Q = Σ_k (1.8 α_k − 0.8) ρ_k u; then the ghost ring: ψ extrapolated into wall nodes from their
-   fluid neighbours (eq. 3.12.27: neutral wetting), copies on periodic sides.
+1. ``moments``: pull-stream both colours (half-way bounce-back at no-slip walls and solid boxes,
+   specular reflection at free-slip walls, modular wrap on periodic axes, Zou–He closure on
+   velocity/pressure sides with the mass crossing them counted), ρ_r, ρ_b, u = (Σ f e + F/2)/ρ
+   with F = ρ g (Guo), ψ, the correction flux Q = Σ_k (1.8 α_k − 0.8) ρ_k u; then ψ at the
+   solid nodes next to fluid (eq. 3.12.27 extrapolation, or the geometric wetting value on flat
+   walls with a contact angle), copies on periodic sides, zero normal gradient on open sides.
 2. ``collide``: pull again, S2I4 gradients of ψ and Q, colour-blind MRT collision (rates
    λω_eff, ω_eff; eq. 3.12.17) on Σ_k m^{k,eq}, Ba source C (spec §7.5, C_7 corrected) and Guo
-   force in moment space, perturbation (surface tension), recolouring; the two colours are
-   written to the other population buffer (ping-pong, no copy kernel).
+   force in moment space, wetting (gradient re-orientation next to solids with a contact angle),
+   perturbation (surface tension), recolouring; the two colours are written to the other
+   population buffer (ping-pong, no copy kernel).
 
 The q-moment rate follows Ginzburg's "magic" Λ = 3/16 by default instead of the thesis' λω_eff:
 with λω_eff the heavy layer of the ratio-100 layered Poiseuille slips at the wall (profile L2
@@ -23,7 +26,8 @@ static bubble after 100, and raises the velocity error of a translating ratio-5 
 Because the relaxation matrix is shared by both colours at a node, collision of the colour-blind
 sum is the thesis' per-colour collision summed (spec §7.4); recolouring needs only that sum.
 Optional physics is compiled only when the case has it: gravity, surface tension, the Galilean
-correction. Populations are SoA fields (9, NX + 2, NY + 2) with a ghost ring.
+correction, wetting, free slip, open sides, solid boxes. Populations are SoA fields
+(9, NX + 2, NY + 2) with a ghost ring.
 """
 
 
@@ -46,9 +50,6 @@ from .solver import padded_extents
 from .surface_tension import amplitude, perturbation_i
 
 MAGIC = 3.0 / 16.0
-_SIDE_OF = {(-1, 0): "left", (1, 0): "right", (0, -1): "bottom", (0, 1): "top"}
-
-
 _NORMAL = {"left": (1, 0), "right": (-1, 0), "bottom": (0, 1), "top": (0, -1)}
 
 
