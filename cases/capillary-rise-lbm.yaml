@@ -6,6 +6,9 @@
 # H = 2σ cos θ / (Δρ g D); the analysis compares the difference of the two meniscus heights with
 # 2σ cos θ / (Δρ g) (1/D_gap − 1/D_outer) (= 7.3 mm at θ = 60°, 14.7 nodes). Lattice values: σ =
 # 0.01, g = 1.25e-5, τ = 1 in both fluids (equal dynamic viscosities), 200 x 120 nodes.
+# Caveat (measured): the capillary length sqrt(σ/(Δρ g)) = 1.41 cm is not much larger than the
+# channels (D = 2 cm, 7.5 cm), so Jurin's small-Bond law is only approximate here; the run gives
+# Δh = 8.21 mm against 7.33 mm. A fair test needs D ≪ l_c and a flat reservoir reference.
 name: capillary-rise-lbm
 description: capillary rise between two plates, Jurin's law, θ = 60°
 method: lbm
