@@ -11,10 +11,10 @@ see benchmarks/lbm_throughput.py).
     python benchmarks/two_phase_throughput.py [--sizes 512 1024] [--precisions f32 f64]
 """
 
-from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import statistics
 import subprocess
@@ -91,7 +91,7 @@ def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
         cache = "fits in LLC" if 2 * 2 * 9 * n * n * nbytes < 32 * 2**20 else "exceeds LLC"
         rows.append({"precision": precision, "n": n, "bandwidth_gb_s": bw_med,
                      "mlups": ml_med, "roofline_mlups": roof, "fraction": ml_med / roof,
-                     "cache": cache, "threads": info.threads,
+                     "cache": cache, "threads": info.threads or os.cpu_count(),
                      "mlups_spread": [min(mlups), max(mlups)]})
         print(f"{precision} {n}²: copy {bw_med:.1f} GB/s, two-phase {ml_med:.2f} MLUPS "
               f"(spread {min(mlups):.2f}–{max(mlups):.2f}), roofline {roof:.1f} MLUPS, "

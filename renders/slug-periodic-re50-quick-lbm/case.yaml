@@ -44,6 +44,7 @@ second_fluid:
     waveform: cos
     above: false
 surface_tension: 0.050968
+solids: []
 body_force:
 - 1.0
 - 0.0
@@ -53,24 +54,32 @@ boundaries:
     velocity: null
     pressure: null
     slip: false
+    second_fluid_velocity: null
+    second_fluid_span: null
     contact_angle: null
   right:
     type: periodic
     velocity: null
     pressure: null
     slip: false
+    second_fluid_velocity: null
+    second_fluid_span: null
     contact_angle: null
   bottom:
     type: wall
     velocity: null
     pressure: null
     slip: false
+    second_fluid_velocity: null
+    second_fluid_span: null
     contact_angle: 10.0
   top:
     type: wall
     velocity: null
     pressure: null
     slip: false
+    second_fluid_velocity: null
+    second_fluid_span: null
     contact_angle: 10.0
 initial_velocity:
 - 0.79057
@@ -126,5 +135,7 @@ analysis:
     dp_length: 1.0
     sample_interval: null
   contact_angle: null
+  inlet_outlet: false
+  capillary_rise: null
   rayleigh_taylor: false
   layered_poiseuille: false
