@@ -29,21 +29,9 @@ RESULTS = ROOT / "benchmarks" / "results" / "two_phase_throughput.md"
 VALUES_PER_NODE = 38
 
 
-def make_copy(n: int):
-    import taichi as ti
-
-    @ti.kernel
-    def copy(src: ti.template(), dst: ti.template()):
-        for x in range(n):
-            for y in range(n):
-                for q in ti.static(range(9)):
-                    dst[q, x, y] = src[q, x, y]
-
-    return copy
-
-
 def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
     import taichi as ti
+    from lbm_throughput import make_copies  # same folder: the copy kernels of the LBM roofline
 
     from taichi_flow import backend
     from taichi_flow.config import case_from_dict
@@ -57,7 +45,7 @@ def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
         a = ti.field(real, shape=(9, n + 1, n + 64 // nbytes))
         b = ti.field(real, shape=(9, n + 1, n + 64 // nbytes))
 
-        copy = make_copy(n)
+        copy = make_copies(n)["x_y_q"]  # the layout the solvers stream in
         copy(a, b)
         ti.sync()
         bw = []

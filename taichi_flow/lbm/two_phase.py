@@ -321,13 +321,12 @@ class ColourGradientSolver:
         self.interior_solid = mask[1:nx + 1, 1:ny + 1] != 0
         has_interior = bool(self.interior_solid.any())
         # interior solid nodes next to fluid: ψ is extrapolated there every step (eq. 3.12.27)
-        boundary_solids = solid_nodes_next_to_fluid(mask, nx, ny) if has_interior else \
-            np.zeros((0, 2), dtype=np.int32)
-        n_boundary_solids = max(1, len(boundary_solids))
-        self.boundary_solids = ti.Vector.field(2, ti.i32, shape=n_boundary_solids)
-        if len(boundary_solids):
-            self.boundary_solids.from_numpy(boundary_solids)
-        boundary_solids_f = self.boundary_solids
+        boundary_solids_f, n_boundary_solids = None, 0  # allocated only with solid boxes
+        if has_interior:
+            nodes = solid_nodes_next_to_fluid(mask, nx, ny)
+            n_boundary_solids = len(nodes)
+            boundary_solids_f = ti.Vector.field(2, ti.i32, shape=n_boundary_solids)
+            boundary_solids_f.from_numpy(nodes)
         angles = {side: getattr(case.boundaries, side).contact_angle for side in SIDES}
         has_wetting = bool(np.isfinite(angle_map).any())
         geometric = cg.wetting == "geometric"
