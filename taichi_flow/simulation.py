@@ -49,20 +49,21 @@ class RunResult:
     snapshot: dict = field(repr=False)
 
 
-def make_solver(case):
-    """The solver for ``case.method`` (backend.init must have been called)."""
+def make_solver(case, live: bool = False):
+    """The solver for ``case.method`` (backend.init must have been called); ``live`` builds the
+    run-time controls (taichi_flow.controls) instead of compiling those parameters in."""
     if case.method == "lbm" and case.second_fluid is not None:
         from .lbm.two_phase import ColourGradientSolver
 
-        return ColourGradientSolver(case)
+        return ColourGradientSolver(case, live=live)
     if case.method == "lbm":
         from .lbm.solver import LBMSolver
 
-        return LBMSolver(case)
+        return LBMSolver(case, live=live)
     if case.method == "sph":
         from .sph.solver import SPHSolver
 
-        return SPHSolver(case)
+        return SPHSolver(case, live=live)
     raise ValueError(f"method {case.method!r} is not implemented")
 
 

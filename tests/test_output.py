@@ -90,12 +90,12 @@ def test_vtk_series_particles(tmp_path):
 def test_frames_grid(tmp_path, quantity):
     writer = FrameWriter(tmp_path, quantity=quantity, title="Taylor-Green")
     first = writer.write(grid_snapshot(0, 0.0))
-    limits = writer.limits
+    limits = writer.scale.limits
     assert limits is not None and limits[0] < limits[1]
     if quantity == "vorticity":
         assert limits[0] == -limits[1]
     second = writer.write(grid_snapshot(1, 0.1, amplitude=0.3))
-    assert writer.limits == limits
+    assert writer.scale.limits == limits
     assert [first.name, second.name] == ["frame_00000.png", "frame_00001.png"]
     shapes = {imageio.imread(p).shape for p in (first, second)}
     assert len(shapes) == 1
@@ -106,7 +106,7 @@ def test_frames_grid(tmp_path, quantity):
 def test_frames_particles_and_given_limits(tmp_path):
     writer = FrameWriter(tmp_path, quantity="phase", limits=(0.0, 1.0))
     paths = [writer.write(particle_snapshot(s, 0.1 * s)) for s in range(2)]
-    assert writer.limits == (0.0, 1.0)
+    assert writer.scale.limits == (0.0, 1.0)
     assert imageio.imread(paths[0]).shape == imageio.imread(paths[1]).shape
 
 

@@ -39,14 +39,27 @@ def wall_term(i: int, velocity: tuple) -> float:
     return 6.0 * W[i] * (EX[i] * velocity[0] + EY[i] * velocity[1])
 
 
-def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, real):
-    """Return ``(is_solid, solid_update, pull_boundary, open_boundary)`` Taichi functions."""
+def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, real,
+                    wall_scale=None):
+    """Return ``(is_solid, solid_update, pull_boundary, open_boundary, has_fullway)``.
+
+    ``wall_scale``: None, or a 0-D field multiplying every moving wall's velocity at run time
+    (live controls).
+    """
     NX, NY = nx_total, ny_total
     per_x, per_y = sides["left"].kind == "periodic", sides["bottom"].kind == "periodic"
     halfway_wall = {s: sides[s].kind == "wall" and not sides[s].fullway for s in SIDES}
     fullway_wall = {s: sides[s].kind == "wall" and sides[s].fullway for s in SIDES}
     has_fullway = any(fullway_wall.values())
     terms = {s: tuple(wall_term(i, sides[s].velocity) for i in range(9)) for s in SIDES}
+    live_walls = wall_scale is not None
+
+    @ti.func
+    def wall_factor():
+        factor = ti.cast(1.0, real)
+        if ti.static(live_walls):
+            factor = wall_scale[None]
+        return factor
 
     @ti.func
     def is_solid(x, y) -> bool:
@@ -72,16 +85,16 @@ def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, re
                 # The wall a solid node belongs to: rows (bottom/top) take precedence at corners.
                 if ti.static(fullway_wall["bottom"]):
                     if y == 0:
-                        val += terms["bottom"][i]
+                        val += terms["bottom"][i] * wall_factor()
                 if ti.static(fullway_wall["top"]):
                     if y == NY - 1:
-                        val += terms["top"][i]
+                        val += terms["top"][i] * wall_factor()
                 if ti.static(fullway_wall["left"]):
                     if x == 0 and 0 < y < NY - 1:
-                        val += terms["left"][i]
+                        val += terms["left"][i] * wall_factor()
                 if ti.static(fullway_wall["right"]):
                     if x == NX - 1 and 0 < y < NY - 1:
-                        val += terms["right"][i]
+                        val += terms["right"][i] * wall_factor()
             dst[i, x, y] = val
 
     @ti.func
@@ -108,7 +121,7 @@ def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, re
                     term = terms["left"][i]
                 else:
                     term = terms["right"][i]
-                f[i] = src[OPP[i], x, y] + term
+                f[i] = src[OPP[i], x, y] + term * wall_factor()
         return f
 
     def make_zou_he(side: str):

@@ -12,6 +12,7 @@ import warnings
 
 import taichi as ti
 
+from ..controls import constant_or_live
 from .lattice import CONSERVED_MOMENTS, EX, EY, MINV, M, W
 
 
@@ -58,14 +59,17 @@ def guo_moments(fx, fy, ux, uy) -> tuple:
 warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "guo_moments"')
 
 
-def make_collide(collision: str, omega: float, rates: tuple, force: tuple | None, real):
+def make_collide(collision: str, omega: float, rates: tuple, force, real):
     """Return ``(collide, moments)`` Taichi functions of a 9-vector of post-streaming populations:
     ``collide(f) -> (f_post, rho, ux, uy)`` and ``moments(f) -> (rho, ux, uy)``.
 
-    ``force`` is the body acceleration in lattice units, or None to compile no forcing at all.
+    ``force`` is the body acceleration in lattice units: a tuple (compiled in), a 0-D 2-vector
+    field (read at run time, for live controls), or None to compile no forcing at all.
     """
     has_force = force is not None
-    gx, gy = force if has_force else (0.0, 0.0)
+    live_force = has_force and not isinstance(force, tuple)
+    acceleration = constant_or_live(force if has_force and not live_force else (0.0, 0.0),
+                                    force if live_force else None, real)
     s = tuple(float(r) for r in rates)
 
     @ti.func
@@ -74,8 +78,9 @@ def make_collide(collision: str, omega: float, rates: tuple, force: tuple | None
         jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8]
         jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8]
         if ti.static(has_force):
-            jx += 0.5 * rho * gx
-            jy += 0.5 * rho * gy
+            g = acceleration()
+            jx += 0.5 * rho * g[0]
+            jy += 0.5 * rho * g[1]
         inv = 1.0 / rho
         return rho, jx * inv, jy * inv
 
@@ -83,7 +88,8 @@ def make_collide(collision: str, omega: float, rates: tuple, force: tuple | None
     def bgk(f):
         rho, ux, uy = moments(f)
         usq = 1.5 * (ux * ux + uy * uy)
-        fx, fy = rho * gx, rho * gy
+        g = acceleration()
+        fx, fy = rho * g[0], rho * g[1]
         out = ti.Vector([0.0] * 9, dt=real)
         for i in ti.static(range(9)):
             eu = EX[i] * ux + EY[i] * uy
@@ -103,7 +109,8 @@ def make_collide(collision: str, omega: float, rates: tuple, force: tuple | None
         # Equilibrium moments = M f_eq for the second-order equilibrium (checked in the tests).
         meq = (rho, rho * (-2.0 + 3.0 * usq), rho * (1.0 - 3.0 * usq), jx, -jx, jy, -jy,
                rho * (ux * ux - uy * uy), rho * ux * uy)
-        out = relax_moments(f, s, meq, has_force, guo_moments(rho * gx, rho * gy, ux, uy),
+        g = acceleration()
+        out = relax_moments(f, s, meq, has_force, guo_moments(rho * g[0], rho * g[1], ux, uy),
                             (), ())
         return out, rho, ux, uy
 

@@ -22,6 +22,7 @@ import taichi as ti
 from .. import backend
 from ..config.schema import SIDES
 from ..config.units import derive
+from ..controls import gravity_controls, wall_speed_control
 from . import lattice
 from .boundaries import SideSpec, make_boundaries
 from .collision import make_collide
@@ -40,7 +41,7 @@ def padded_extents(nx: int, ny: int, nbytes: int) -> tuple[int, int]:
 class LBMSolver:
     """D2Q9 BGK/MRT solver for one :class:`~taichi_flow.config.Case` (backend.init first)."""
 
-    def __init__(self, case):
+    def __init__(self, case, live: bool = False):
         self.case = case
         setup = derive(case)
         self.units, self.tau, self.nx, self.ny = setup.units, setup.tau, setup.nx, setup.ny
@@ -77,9 +78,22 @@ class LBMSolver:
         self.rates = rates
         g = tuple(u.acceleration_to_lattice(a) for a in case.body_force)
         force = g if any(v != 0.0 for v in g) else None
+        wall_speed = max((math.hypot(*getattr(case.boundaries, s).velocity) for s in SIDES
+                          if sides[s].kind == "wall" and getattr(case.boundaries, s).velocity),
+                         default=0.0)
+        self.controls = {c.name: c for c in (gravity_controls(case.body_force)
+                                             + wall_speed_control(wall_speed))} if live else {}
+        self._wall_speed0 = wall_speed
+        self._live_force = self._live_wall_scale = None
+        if "gravity_x" in self.controls:
+            self._live_force = force = ti.Vector.field(2, real, shape=())
+            self._live_force[None] = g
+        if "wall_speed" in self.controls:
+            self._live_wall_scale = ti.field(real, shape=())
+            self._live_wall_scale[None] = 1.0
         collide, moments = make_collide(case.lbm.collision, omega, rates, force, real)
         is_solid, solid_update, pull_boundary, open_boundary, has_fullway = make_boundaries(
-            sides, NX, NY, real)
+            sides, NX, NY, real, self._live_wall_scale)
 
         self.f = [ti.field(real, shape=(9, NXP, NYP)) for _ in range(2)]
         self.rho = ti.field(real, shape=(NXP, NYP))
@@ -166,10 +180,29 @@ class LBMSolver:
 
         self._advance_one, self._advance_two, self._macroscopic = (
             advance_one, advance_two, macroscopic)
-        ux0, uy0 = (u.velocity_to_lattice(v) for v in case.initial_velocity)
-        initialise(self.f[self._cur], ux0, uy0)
-        macroscopic(self.f[self._cur])
+        self._initialise = initialise
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the initial state at t = 0 (kernels are kept; controls keep their values)."""
+        ux0, uy0 = (self.units.velocity_to_lattice(v) for v in self.case.initial_velocity)
+        self._initialise(self.f[self._cur], ux0, uy0)
+        self._macroscopic(self.f[self._cur])
+        self.steps, self.time = 0, 0.0
         self._fields_cache = None
+
+    def set_control(self, name: str, value: float) -> None:
+        """Change a live control (see taichi_flow.controls); the next step uses it."""
+        if name not in self.controls:
+            raise ValueError(f"unknown control {name!r}; this run has: "
+                             f"{', '.join(self.controls) or 'none (build with live=True)'}")
+        control = self.controls[name]
+        control.value = control.checked(value)
+        if name.startswith("gravity_"):
+            acc = [self.controls[f"gravity_{a}"].value for a in "xy"]
+            self._live_force[None] = [self.units.acceleration_to_lattice(a) for a in acc]
+        else:
+            self._live_wall_scale[None] = control.value / self._wall_speed0
 
     # -- state ---------------------------------------------------------------------------
     def set_populations(self, f: np.ndarray) -> None:

@@ -40,6 +40,7 @@ import taichi as ti
 from .. import backend
 from ..config.cgm_params import derive_colour_gradient
 from ..config.schema import SIDES
+from ..controls import constant_or_live, gravity_controls, inlet_scale_control
 from ..geometry.regions import second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -277,7 +278,7 @@ def wetting_targets(mask: np.ndarray, angle: np.ndarray, red_is_fluid: bool, nx:
 class ColourGradientSolver:
     """D2Q9 MRT colour-gradient solver for one two-phase :class:`Case` (backend.init first)."""
 
-    def __init__(self, case):
+    def __init__(self, case, live: bool = False):
         self.case = case
         cg = case.lbm.colour_gradient
         setup = self.setup = derive_colour_gradient(case)
@@ -308,6 +309,15 @@ class ColourGradientSolver:
         q_r, q_b = colour.correction_flux_factor(alpha_r), colour.correction_flux_factor(alpha_b)
         gx, gy = setup.gravity
         has_gravity = gx != 0.0 or gy != 0.0
+        has_inlet = any(getattr(case.boundaries, side).type == "velocity" for side in SIDES)
+        self.controls = {c.name: c for c in gravity_controls(case.body_force)
+                         + inlet_scale_control(has_inlet)} if live else {}
+        live_gravity = "gravity_x" in self.controls
+        self._live_gravity = ti.Vector.field(2, real, shape=()) if live_gravity else None
+        if live_gravity:
+            self._live_gravity[None] = (gx, gy)
+        acceleration = constant_or_live((gx, gy), self._live_gravity, real)
+
         sigma = setup.sigma
         has_tension = sigma > 0.0
         beta = setup.beta
@@ -411,8 +421,9 @@ class ColourGradientSolver:
             jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8]
             jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8]
             if ti.static(has_gravity):
-                jx += 0.5 * rho * gx
-                jy += 0.5 * rho * gy
+                g = acceleration()
+                jx += 0.5 * rho * g[0]
+                jy += 0.5 * rho * g[1]
             return rr, rb, jx / rho, jy / rho
 
         @ti.func
@@ -542,9 +553,10 @@ class ColourGradientSolver:
                     if ti.static(energy_source):
                         source[1] = 3.0 * (1.0 - 0.5 * s_kin) * (dqx + dqy)
                     source[7] = (1.0 - 0.5 * omega) * (dqx - dqy)
+                g = acceleration()
                 f = relax_moments(f, s, [mr[k] + mb[k] for k in ti.static(range(9))],
-                                  has_gravity, guo_moments(rho * gx, rho * gy, ux, uy), source,
-                                  source_moments)
+                                  has_gravity, guo_moments(rho * g[0], rho * g[1], ux, uy),
+                                  source, source_moments)
                 cx, cy = gradient(psi_f, x, y)
                 cn = ti.sqrt(cx * cx + cy * cy)
                 if ti.static(has_wetting):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
@@ -587,6 +599,12 @@ class ColourGradientSolver:
             direction, cot = geometric_wall(mask, angles, setup.red_is_fluid, NX, NY)
             self.wall_dir.from_numpy(direction)
             self.wall_cot.from_numpy(cot.astype(self.np_real))
+        self._initialise, self._rho0, self._padded = initialise, (rho_r0, rho_b0), (NXP, NYP)
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to the initial phases and velocity at t = 0 (kernels kept, controls kept)."""
+        case, setup, nx, ny = self.case, self.setup, self.nx, self.ny
         x_second = second_fluid_fraction(case, nx, ny, self.units.dx)
         x_red = 1.0 - x_second if setup.red_is_fluid else x_second
         shape = np.ones((nx, ny))
@@ -595,10 +613,27 @@ class ColourGradientSolver:
             shape = shape * (4.0 * eta * (1.0 - eta))[None, :]
         ux0, uy0 = (self.units.velocity_to_lattice(v) * shape for v in case.initial_velocity)
         as_real = lambda a: np.ascontiguousarray(a, dtype=self.np_real)  # noqa: E731
-        initialise(self.f[0][self._cur], self.f[1][self._cur], as_real(x_red * rho_r0),
-                   as_real((1.0 - x_red) * rho_b0), as_real(ux0), as_real(uy0))
+        rho_r0, rho_b0 = self._rho0
+        self._initialise(self.f[0][self._cur], self.f[1][self._cur], as_real(x_red * rho_r0),
+                         as_real((1.0 - x_red) * rho_b0), as_real(ux0), as_real(uy0))
+        self.steps, self.time = 0, 0.0
         self._update_moments()
         self._fields_cache = None
+
+    def set_control(self, name: str, value: float) -> None:
+        """Change a live control (see taichi_flow.controls); the next step uses it."""
+        if name not in self.controls:
+            raise ValueError(f"unknown control {name!r}; this run has: "
+                             f"{', '.join(self.controls) or 'none (build with live=True)'}")
+        control = self.controls[name]
+        control.value = control.checked(value)
+        if name.startswith("gravity_"):
+            acc = [self.controls[f"gravity_{a}"].value for a in "xy"]
+            self._live_gravity[None] = [self.units.acceleration_to_lattice(a) for a in acc]
+        else:  # inlet_scale: both phases' inlet velocities, the inlet phase map kept
+            data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny)
+            data[..., :2] *= control.value
+            self.open_data.from_numpy(data.astype(self.np_real))
 
     def _pair(self, which: int):
         return self.f[0][which], self.f[1][which]

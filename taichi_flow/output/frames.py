@@ -27,6 +27,7 @@ _FIELD = {"density": "rho", "pressure": "p", "phase": "phase"}
 # two clear colours for two-phase frames: light fluid (gas) pale sand, fluid (liquid) deep blue
 PHASE_COLOURS = ("#f3e3bf", "#1d4f91")
 PHASE_CMAP = LinearSegmentedColormap.from_list("phase", PHASE_COLOURS)
+PARTICLE_PHASE_CMAP = ListedColormap(["tab:blue", "tab:orange"])
 _WIDTH_IN = 8.0  # figure width [in]; the height follows the first snapshot's aspect ratio
 
 
@@ -34,7 +35,7 @@ def _even_pixels(inches: float, dpi: int) -> int:
     return max(2, 2 * round(inches * dpi / 2))
 
 
-def _grid_values(snapshot: dict, quantity: str) -> np.ndarray:
+def grid_values(snapshot: dict, quantity: str) -> np.ndarray:
     """The quantity at every node, shape (nx, ny); solid nodes are NaN."""
     fields = snapshot["fields"]
     solid = fields.get("solid")
@@ -53,7 +54,7 @@ def _grid_values(snapshot: dict, quantity: str) -> np.ndarray:
     return values
 
 
-def _particle_values(snapshot: dict, quantity: str) -> np.ndarray:
+def particle_values(snapshot: dict, quantity: str) -> np.ndarray:
     """The quantity per particle, shape (n,)."""
     fields = snapshot["fields"]
     if quantity == "speed":
@@ -65,34 +66,37 @@ def _particle_values(snapshot: dict, quantity: str) -> np.ndarray:
     return np.asarray(fields[name], dtype=np.float64)
 
 
-def _grid_bounds(snapshot: dict) -> tuple[tuple[float, float], tuple[float, float]]:
+def grid_bounds(snapshot: dict) -> tuple[tuple[float, float], tuple[float, float]]:
     nx, ny = np.shape(snapshot["fields"]["rho"])
     (x0, y0), (dx, dy) = snapshot["origin"], snapshot["spacing"]
     return (x0 - dx / 2, x0 + (nx - 0.5) * dx), (y0 - dy / 2, y0 + (ny - 0.5) * dy)
 
 
-class FrameWriter:
-    """Writes ``frame_<index:05d>.png`` (index = number of frames written before) per snapshot.
+class ColourScale:
+    """Colormap, label and limits of one frame quantity, shared by every renderer of a run.
 
     ``limits`` is the colour scale; when not given it is taken from the first snapshot whose
-    quantity is not constant (symmetric about zero for vorticity) and then kept.
+    quantity is not constant (symmetric about zero for vorticity) and then kept. Grid phase
+    frames use the two phase colours on [0, 1]; particle phase frames two discrete colours.
     """
 
-    def __init__(self, directory: Path | str, quantity: str = "speed", streamlines: bool = True,
-                 limits: tuple[float, float] | None = None, title: str = "", dpi: int = 120):
+    def __init__(self, quantity: str, limits: tuple[float, float] | None = None):
         if quantity not in QUANTITIES:
             raise ValueError(f"unknown quantity {quantity!r}; allowed: {', '.join(QUANTITIES)}")
-        self.directory = Path(directory)
-        self.directory.mkdir(parents=True, exist_ok=True)
         self.quantity = quantity
-        self.streamlines = streamlines
         self.limits = None if limits is None else (float(limits[0]), float(limits[1]))
-        self.title = title
-        self.dpi = dpi
-        self.size_px: tuple[int, int] | None = None
-        self.frames: list[Path] = []
 
-    def _frame_limits(self, values: np.ndarray) -> tuple[float, float]:
+    def colormap(self, grid: bool):
+        """(colormap with NaN as grey 0.6, colorbar label) for a grid or particle snapshot."""
+        label, name, _ = QUANTITIES[self.quantity]
+        if self.quantity == "phase" and grid:
+            self.limits = (0.0, 1.0)
+            return PHASE_CMAP.with_extremes(bad="0.6"), "phase: 1 = fluid, 0 = second fluid"
+        if self.quantity == "phase":
+            return PARTICLE_PHASE_CMAP, label
+        return matplotlib.colormaps[name].with_extremes(bad="0.6"), label
+
+    def frame_limits(self, values: np.ndarray) -> tuple[float, float]:
         """The fixed limits, or set them from ``values`` when they are not constant."""
         if self.limits is not None:
             return self.limits
@@ -111,6 +115,26 @@ class FrameWriter:
             return (lo - pad, hi + pad)
         self.limits = (lo, hi)
         return self.limits
+
+
+class FrameWriter:
+    """Writes ``frame_<index:05d>.png`` (index = number of frames written before) per snapshot.
+
+    ``limits`` fixes the colour scale (see :class:`ColourScale`).
+    """
+
+    def __init__(self, directory: Path | str, quantity: str = "speed", streamlines: bool = True,
+                 limits: tuple[float, float] | None = None, title: str = "", dpi: int = 120):
+        self.scale = ColourScale(quantity, limits)
+        self.directory = Path(directory)
+        self.directory.mkdir(parents=True, exist_ok=True)
+        self.quantity = quantity
+        self.streamlines = streamlines
+        self.title = title
+        self.dpi = dpi
+        self.size_px: tuple[int, int] | None = None
+        self.frames: list[Path] = []
+        self.axes_px: tuple[int, int, int, int] | None = None  # plot area (x0, y0, x1, y1)
 
     def _figure(self, bounds) -> tuple[Figure, bool]:
         """A figure of the run's fixed pixel size; True when the colorbar goes below the axes."""
@@ -131,18 +155,14 @@ class FrameWriter:
 
     def write(self, snapshot: dict) -> Path:
         """Render one grid or particle snapshot; return the PNG's path."""
-        label, cmap_name, _ = QUANTITIES[self.quantity]
-        cmap = matplotlib.colormaps[cmap_name].with_extremes(bad="0.6")
         grid = snapshot["kind"] == "grid"
-        if grid and self.quantity == "phase":
-            cmap, self.limits = PHASE_CMAP.with_extremes(bad="0.6"), (0.0, 1.0)
-            label = "phase: 1 = fluid, 0 = second fluid"
-        bounds = _grid_bounds(snapshot) if grid else snapshot["bounds"]
+        cmap, label = self.scale.colormap(grid)
+        bounds = grid_bounds(snapshot) if grid else snapshot["bounds"]
         fig, horizontal = self._figure(bounds)
         ax = fig.add_subplot()
         if grid:
-            values = _grid_values(snapshot, self.quantity)
-            vmin, vmax = self._frame_limits(values)
+            values = grid_values(snapshot, self.quantity)
+            vmin, vmax = self.scale.frame_limits(values)
             mappable = ax.imshow(values.T, origin="lower", extent=(*bounds[0], *bounds[1]),
                                  cmap=cmap, vmin=vmin, vmax=vmax, interpolation="nearest")
             if self.quantity == "phase":
@@ -163,6 +183,9 @@ class FrameWriter:
                      orientation="horizontal" if horizontal else "vertical")
         path = self.directory / f"frame_{len(self.frames):05d}.png"
         fig.savefig(path, dpi=self.dpi)
+        x0, y0, x1, y1 = ax.get_window_extent().extents  # after layout; origin bottom-left
+        h = self.size_px[1]
+        self.axes_px = (round(x0), round(h - y1), round(x1), round(h - y0))
         fig.clear()
         self.frames.append(path)
         return path
@@ -208,12 +231,10 @@ class FrameWriter:
     def _scatter(self, ax, fig: Figure, snapshot: dict, bounds, cmap):
         """Fluid particles coloured by the quantity, other particles (walls) grey."""
         pos = np.asarray(snapshot["positions"], dtype=np.float64)
-        values = _particle_values(snapshot, self.quantity)
+        values = particle_values(snapshot, self.quantity)
         kind = snapshot["fields"].get("kind")
         fluid = np.ones(len(pos), bool) if kind is None else np.asarray(kind) == 0
-        vmin, vmax = self._frame_limits(values[fluid])
-        if self.quantity == "phase":
-            cmap = ListedColormap(["tab:blue", "tab:orange"])
+        vmin, vmax = self.scale.frame_limits(values[fluid])
         (xmin, xmax), (ymin, ymax) = bounds
         # marker diameter ~ 0.9 mean particle spacing, with the axes taking ~80 % of the figure
         w_in, h_in = fig.get_size_inches()

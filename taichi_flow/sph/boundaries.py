@@ -13,10 +13,10 @@ import taichi as ti
 from ..geometry import FLUID, SLIP_WALL
 
 
-def make_wall_update(state, grid, W, inverse_eos, setup, gravity, adami: bool, real):
+def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bool, real):
+    """The wall-particle update; ``acceleration()`` is the body force (Adami pressure)."""
     u, p, theta, vol, rho, kind = state.u, state.p, state.theta, state.vol, state.rho, state.kind
     wall_u, wall_n = state.wall_u, state.wall_n
-    gx, gy = gravity
     p0, theta0, mass = setup.p0, setup.theta_lattice, setup.mass
 
     @ti.func
@@ -31,7 +31,7 @@ def make_wall_update(state, grid, W, inverse_eos, setup, gravity, adami: bool, r
             acc[4] += w  # Σ Θ_f V_f W = Σ W
             if ti.static(adami):
                 acc[5] += p[j] * w
-                acc[6] += rho[j] * (gx * xij[0] + gy * xij[1]) * w
+                acc[6] += rho[j] * acceleration().dot(xij) * w
 
     @ti.func
     def update(i):

@@ -18,6 +18,7 @@ import taichi as ti
 from .. import backend
 from ..config.schema import SIDES
 from ..config.sph_params import derive_sph
+from ..controls import constant_or_live, gravity_controls, wall_speed_control
 from ..geometry import FLUID, box_particles
 from .boundaries import make_wall_update
 from .corrections import make_gradient_correction
@@ -32,7 +33,7 @@ from .state import ParticleState
 class SPHSolver:
     """Single-phase WCSPH for one :class:`~taichi_flow.config.Case` (backend.init first)."""
 
-    def __init__(self, case):
+    def __init__(self, case, live: bool = False):
         self.case = case
         s = case.sph
         setup = derive_sph(case)
@@ -49,6 +50,7 @@ class SPHSolver:
         lengths = tuple(case.domain.size)
         self.continuity = s.density == "continuity"
         gravity = tuple(float(g) for g in case.body_force)
+        self.controls = {}
 
         layout = box_particles(case, setup.dp, setup.nx, setup.ny, setup.wall_layers)
         self.layout = layout
@@ -79,14 +81,23 @@ class SPHSolver:
                                 density_diffusion=s.density_diffusion,
                                 kernel_correction=s.kernel_correction,
                                 continuity=self.continuity)
+        wall_speed = float(np.abs(layout.wall_velocity).max(initial=0.0))
+        if live:
+            self.controls = {c.name: c for c in gravity_controls(gravity)
+                             + wall_speed_control(wall_speed)}
+        self._wall_speed0 = wall_speed
+        self._live_gravity = None
+        if "gravity_x" in self.controls:
+            self._live_gravity = ti.Vector.field(2, real, shape=())
+            self._live_gravity[None] = gravity
+        acceleration = constant_or_live(gravity, self._live_gravity, real)
         number_density = make_number_density(grid, W, real)
-        wall_update = make_wall_update(st, grid, W, inverse_eos, setup, gravity,
+        wall_update = make_wall_update(st, grid, W, inverse_eos, setup, acceleration,
                                        s.wall_pressure == "adami", real)
         correction = make_gradient_correction(st, grid, F, real) if s.kernel_correction \
             else None
         accelerations = make_accelerations(st, grid, F, setup, flags, real)
         leapfrog = make_leapfrog(st, periodic, lengths, self.continuity)
-        g = ti.Vector(list(gravity), dt=real)
         summation, corrected = not self.continuity, s.kernel_correction
         kind, theta, vol, rho, p, m, a, nb, L = st.kind, st.theta, st.vol, st.rho, st.p, st.m, \
             st.a, st.neighbours, st.L
@@ -119,7 +130,7 @@ class SPHSolver:
             for i in range(n):
                 if kind[i] == FLUID:
                     acc, rate, count = accelerations(i)
-                    a[i] = acc + g
+                    a[i] = acc + acceleration()
                     if ti.static(not summation):
                         drho[i] = rate
                     nb[i] = count
@@ -169,17 +180,20 @@ class SPHSolver:
                         "integration": lambda n, dt, first: pass_integrate(n, dt, first, 1.0)}
         self._advance = advance
         self._fluid_state = fluid_state
-        self._initialise(layout, gravity)
+        self.reset()
 
-    def _initialise(self, layout, gravity) -> None:
-        setup, case = self.setup, self.case
+    def reset(self) -> None:
+        """Back to the initial particles at t = 0 (kernels kept; controls keep their values)."""
+        setup, case, layout = self.setup, self.case, self.layout
+        gravity = tuple(float(g) for g in case.body_force)
         n = len(layout.positions)
         fluid = layout.kind == FLUID
         u_init = np.asarray(case.initial_velocity, float)[None, :]
         if case.initial_profile == "parabolic":
             eta = layout.positions[:, 1:2] / case.domain.size[1]
             u_init = u_init * 4.0 * eta * (1.0 - eta)
-        u0 = np.where(fluid[:, None], u_init, layout.wall_velocity)
+        wall_u = layout.wall_velocity * self._wall_scale()
+        u0 = np.where(fluid[:, None], u_init, wall_u)
         rho = np.full(n, setup.rho0)
         if self.continuity and gravity[1] < 0 and gravity[0] == 0:
             # hydrostatic start under gravity: p = p0 + ρ0 |g| (y_surface − y), by the inverse EOS
@@ -187,11 +201,30 @@ class SPHSolver:
             ph = setup.rho0 * -gravity[1] * np.clip(y_top - layout.positions[:, 1], 0, None)
             rho = setup.rho0 * (ph / setup.B + 1.0) ** (1.0 / setup.gamma)
         self.state.load(x=layout.positions, u=u0, v_half=u0, kind=layout.kind,
-                        wall_u=layout.wall_velocity, wall_n=layout.wall_normal,
+                        wall_u=wall_u, wall_n=layout.wall_normal,
                         m=np.full(n, setup.mass), rho=rho, theta=rho / setup.mass,
                         pid=np.arange(n, dtype=np.int32))
         self._fluid_state(n)
+        self.steps, self.time = 0, 0.0
         self._host_cache = None
+
+    def _wall_scale(self) -> float:
+        """Live wall speed over the case's (1 without the control)."""
+        control = self.controls.get("wall_speed")
+        return 1.0 if control is None else control.value / self._wall_speed0
+
+    def set_control(self, name: str, value: float) -> None:
+        """Change a live control (see taichi_flow.controls); the next step uses it."""
+        if name not in self.controls:
+            raise ValueError(f"unknown control {name!r}; this run has: "
+                             f"{', '.join(self.controls) or 'none (build with live=True)'}")
+        control = self.controls[name]
+        control.value = control.checked(value)
+        if name.startswith("gravity_"):
+            self._live_gravity[None] = [self.controls[f"gravity_{a}"].value for a in "xy"]
+        else:  # wall particles are reordered: their case velocity is found through the id
+            pid = self.state.numpy("pid")
+            self.state.load(wall_u=self.layout.wall_velocity[pid] * self._wall_scale())
 
     # -- time stepping ---------------------------------------------------------------------
     def step(self, n: int = 1) -> None:
