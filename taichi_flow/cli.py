@@ -1,4 +1,4 @@
-"""Command line: ``taichi-flow run CASE.yaml``, ``taichi-flow compare RUN_A RUN_B``, ``info``.
+"""Command line: ``taichi-flow run``, ``view``, ``compare RUN_A RUN_B`` and ``info``.
 
 Exit codes: 0 success, 2 bad case file or arguments (one clear message, no traceback),
 3 run went unstable (diagnosis printed, outputs kept), 4 output directory not empty.
@@ -26,9 +26,21 @@ def _run(args) -> int:
 
     out = Path(args.out) if args.out else Path("runs") / (
         f"{case.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    replay = None
+    if args.replay:
+        from .controls import read_log
+
+        try:
+            replay = read_log(args.replay)
+        except (OSError, KeyError, ValueError) as err:
+            print(f"error: --replay {args.replay}: {err}", file=sys.stderr)
+            return 2
     try:
         result = run(case, out, overwrite=args.overwrite, arch=args.arch,
-                     progress=not args.quiet)
+                     progress=not args.quiet, replay=replay)
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
     except RunDirectoryError as err:
         print(f"error: {err}", file=sys.stderr)
         return 4
@@ -45,6 +57,41 @@ def _run(args) -> int:
           f"{s['precision']}" + (f"; {metrics}" if metrics else ""))
     print(f"outputs in {result.directory}")
     return 0
+
+
+def _view(args) -> int:
+    try:
+        case = load_case(args.case, args.set or ())
+    except CaseError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    from .output.ggui import ggui_available
+    from .simulation import RunDirectoryError
+    from .viewer import Viewer
+
+    if not ggui_available():
+        print("error: taichi-flow view needs Taichi GGUI with a Vulkan driver; none is usable "
+              "here (on Debian/Ubuntu: apt-get install mesa-vulkan-drivers)", file=sys.stderr)
+        return 2
+    out = Path(args.out) if args.out else Path("runs") / (
+        f"{case.name}-view-{time.strftime('%Y%m%d-%H%M%S')}")
+    try:
+        viewer = Viewer(case, out, show_window=not args.headless,
+                        steps_per_frame=args.steps_per_frame, quantity=args.field,
+                        overwrite=args.overwrite, arch=args.arch)
+    except RunDirectoryError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 4
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    frames = args.frames if args.frames is not None else (50 if args.headless else None)
+    s = viewer.run(max_frames=frames)
+    print(f"{case.name}: {s['frames']} frames, {s['steps']} steps ({s['steps_per_frame']} per "
+          f"frame), {s['steps_per_s']:.0f} steps/s, {s['frames_per_s']:.1f} frames/s; "
+          f"status {s['status']}")
+    print(f"outputs in {out}")
+    return 3 if s["status"].startswith("unstable") else 0
 
 
 def _compare(args) -> int:
@@ -83,7 +130,23 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--arch", choices=("auto", "cpu", "gpu"), help="override backend.arch")
     r.add_argument("--overwrite", action="store_true", help="allow a non-empty --out directory")
     r.add_argument("--quiet", action="store_true", help="no progress output")
+    r.add_argument("--replay", metavar="CONTROLS.csv",
+                   help="apply a viewer session's control changes at the same steps")
     r.set_defaults(func=_run)
+    v = sub.add_parser("view", help="run a case live in a GGUI window (or offscreen)")
+    v.add_argument("case", help="YAML case file")
+    v.add_argument("--set", action="append", metavar="KEY.PATH=VALUE",
+                   help="override a case key (repeatable)")
+    v.add_argument("--out", help="session directory (default runs/<case>-view-<timestamp>)")
+    v.add_argument("--headless", action="store_true",
+                   help="no window: draw offscreen and save every frame under OUT/frames")
+    v.add_argument("--frames", type=int, help="stop after this many frames (headless: 50)")
+    v.add_argument("--steps-per-frame", type=int, help="solver steps between frames")
+    v.add_argument("--field", choices=("phase", "speed", "pressure", "density", "vorticity"),
+                   help="field shown first")
+    v.add_argument("--arch", choices=("auto", "cpu", "gpu"), help="override backend.arch")
+    v.add_argument("--overwrite", action="store_true", help="allow a non-empty --out directory")
+    v.set_defaults(func=_view)
     c = sub.add_parser("compare", help="two run directories side by side (table + plots)")
     c.add_argument("run_a")
     c.add_argument("run_b")

@@ -36,7 +36,7 @@ def gravity_controls(body_force) -> list[Control]:
     g = math.hypot(*body_force)
     if g == 0.0:
         return []
-    return [Control(f"gravity_{axis}", f"gravity {axis} [m/s²]", float(v), -2.0 * g, 2.0 * g)
+    return [Control(f"gravity_{axis}", f"gravity {axis} [m/s^2]", float(v), -2.0 * g, 2.0 * g)
             for axis, v in zip("xy", body_force, strict=True)]
 
 

@@ -238,10 +238,33 @@ def _steady_change(case, previous: dict | None, current: dict) -> float:
     return float(np.sqrt(np.sum(du**2)) / norm) if norm > 0 else math.inf
 
 
-def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
-        progress: bool = True) -> RunResult:
-    """Run ``case`` into directory ``out``; raises InstabilityError after saving what it has."""
+def make_frame_writer(case, directory: Path, quantity: str | None = None):
+    """The frame writer ``output.renderer`` names; GGUI falls back to matplotlib (one warning)
+    where no Vulkan driver is usable."""
     from .output.frames import FrameWriter
+
+    quantity = quantity or case.output.frame_quantity
+    limits = (0.0, 1.05 * case.reference.velocity) if quantity == "speed" else None
+    if case.output.renderer == "ggui":
+        from .output.ggui import GGUIRenderer, ggui_available
+
+        if ggui_available():
+            return GGUIRenderer(quantity=quantity, limits=limits, title=case.name,
+                                directory=directory)
+        print("warning: output.renderer = ggui but GGUI found no usable Vulkan driver "
+              "(install mesa-vulkan-drivers); frames are drawn by matplotlib", file=sys.stderr)
+    return FrameWriter(directory, quantity=quantity, streamlines=case.output.streamlines,
+                       limits=limits, title=case.name)
+
+
+def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
+        progress: bool = True, replay: list[tuple[int, str, float]] | None = None) -> RunResult:
+    """Run ``case`` into directory ``out``; raises InstabilityError after saving what it has.
+
+    ``replay``: (step, control, value) changes (a viewer's controls.csv, taichi_flow.controls)
+    applied when the run reaches each step; the solver is then built with live controls and the
+    series gets a ``control_<name>`` column per control.
+    """
     from .output.movie import write_movie
     from .output.series import SeriesWriter
     from .output.vtk import VtkSeries
@@ -251,7 +274,12 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     info = backend.init(arch=arch or case.backend.arch, precision=case.backend.precision,
                         threads=case.backend.threads)
     wall_start = time.perf_counter()
-    solver = make_solver(case)
+    solver = make_solver(case, live=bool(replay))
+    pending = sorted(replay or [], key=lambda r: r[0])
+    unknown = sorted({name for _, name, _ in pending} - set(solver.controls))
+    if unknown:
+        raise ValueError(f"replay names controls this case does not have: {', '.join(unknown)}"
+                         f" (it has: {', '.join(solver.controls) or 'none'})")
     total = solver.total_steps
 
     def to_steps(t: float) -> int:
@@ -269,7 +297,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         (SLUG_COLUMNS if case.analysis.slugs else []) + \
         (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else []) + \
         (["capillary_height_gap", "capillary_height_outer"] if case.analysis.capillary_rise
-         else [])
+         else []) + [f"control_{name}" for name in solver.controls]
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
         else None
     sample_every = to_steps(slugs.sample_interval) if slugs is not None else None
@@ -277,13 +305,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     history, profiles = [], []
     average_from = case.time.t_end - case.analysis.average_last - 1e-9 * case.time.t_end
     vtk = VtkSeries(out / "vtk") if case.output.vtk else None
-    frames = None
-    if case.output.frames:
-        limits = (0.0, 1.05 * case.reference.velocity) if case.output.frame_quantity == "speed" \
-            else None
-        frames = FrameWriter(out / "frames", quantity=case.output.frame_quantity,
-                             streamlines=case.output.streamlines, limits=limits,
-                             title=case.name)
+    frames = make_frame_writer(case, out / "frames") if case.output.frames else None
     bar = _Progress(total, solver.dt, case.name) if progress else None
     status, diagnosis, steady_change, previous = "completed", None, math.inf, None
 
@@ -299,7 +321,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             rise = capillary_rise_errors(snap, case)
             extra.update({k: rise[k] for k in ("capillary_height_gap",
                                                "capillary_height_outer")})
-        series.append({**diag, **extra, "steady_change": steady_change})
+        controls = {f"control_{c.name}": c.value for c in solver.controls.values()}
+        series.append({**diag, **extra, **controls, "steady_change": steady_change})
         if case.analysis.ghia is not None and case.analysis.average_last > 0 and \
                 snap["time"] >= average_from:
             profiles.append(ghia_profiles(snap, case.analysis.ghia.re, case.reference.velocity,
@@ -315,8 +338,13 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     first_chunk = None  # (steps, seconds) of the first call, which includes kernel compilation
     try:
         while solver.steps < total:
+            while pending and pending[0][0] <= solver.steps:
+                _, name, value = pending.pop(0)
+                solver.set_control(name, value)
             targets = [total, (solver.steps // output_every + 1) * output_every,
                        (solver.steps // check_every + 1) * check_every]
+            if pending:
+                targets.append(pending[0][0])
             if steady_every:
                 targets.append((solver.steps // steady_every + 1) * steady_every)
             if sample_every:
@@ -355,6 +383,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         series.close()
         if vtk is not None:
             vtk.close()
+        if frames is not None:
+            frames.close()
     if slugs is not None and slugs.rows:
         slugs.write_plots(out / "slugs.png")
     movie = None

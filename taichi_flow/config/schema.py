@@ -274,6 +274,8 @@ class Output(Strict):
     frame_quantity: Literal["speed", "density", "pressure", "vorticity", "phase"] = "speed"
     streamlines: bool = True
     fps: int = Field(12, ge=1, le=120)
+    renderer: Literal["matplotlib", "ggui"] = Field(
+        "matplotlib", description="frame renderer; ggui falls back to matplotlib without Vulkan")
 
 
 class Ghia(Strict):

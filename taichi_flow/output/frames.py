@@ -136,6 +136,9 @@ class FrameWriter:
         self.frames: list[Path] = []
         self.axes_px: tuple[int, int, int, int] | None = None  # plot area (x0, y0, x1, y1)
 
+    def close(self) -> None:
+        """Nothing to release (figures are cleared per frame); the GGUI writer's counterpart."""
+
     def _figure(self, bounds) -> tuple[Figure, bool]:
         """A figure of the run's fixed pixel size; True when the colorbar goes below the axes."""
         (xmin, xmax), (ymin, ymax) = bounds

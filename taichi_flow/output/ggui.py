@@ -53,9 +53,10 @@ def _font(size: int):
 
 
 class FrameLayout:
-    """Pixel geometry of a frame: window size, plot rectangle and colour bar rectangle."""
+    """Pixel geometry of a frame: window size, plot rectangle and colour bar rectangle; a viewer
+    adds ``panel_px`` of room at the right for its controls."""
 
-    def __init__(self, bounds, width: int = _WIDTH):
+    def __init__(self, bounds, width: int = _WIDTH, panel_px: int = 0):
         (xmin, xmax), (ymin, ymax) = bounds
         self.bounds = bounds
         aspect = (ymax - ymin) / (xmax - xmin)
@@ -70,7 +71,8 @@ class FrameLayout:
             plot_h = height - m["top"] - m["bottom"] - extra
             plot_w = int(round(plot_h / aspect))
         height += height % 2
-        self.size = (width, height)
+        self.size = (width + panel_px, height)
+        self.frame_width = width
         x0 = m["left"]
         self.plot = (x0, m["top"], x0 + plot_w, m["top"] + plot_h)  # x0, y0 (top), x1, y1
         px1, py1 = self.plot[2], self.plot[3]
@@ -111,11 +113,12 @@ class GGUIRenderer:
         self._fields: dict = {}
 
     # -- geometry and GGUI buffers -----------------------------------------------------------
-    def prepare(self, snapshot: dict) -> FrameLayout:
+    def prepare(self, snapshot: dict, panel_px: int = 0) -> FrameLayout:
         """Fix the frame geometry from the first snapshot (the window size cannot change)."""
         if self.layout is None:
             grid = snapshot["kind"] == "grid"
-            self.layout = FrameLayout(grid_bounds(snapshot) if grid else snapshot["bounds"])
+            self.layout = FrameLayout(grid_bounds(snapshot) if grid else snapshot["bounds"],
+                                      panel_px=panel_px)
         return self.layout
 
     def open_window(self, show: bool, name: str = "taichi-flow"):
@@ -145,6 +148,7 @@ class GGUIRenderer:
         w, h = layout.size
         x0, y0, x1, y1 = layout.plot
         image = np.full((h, w, 3), 255, np.uint8)
+        image[:, layout.frame_width:] = 236  # the viewer's panel column, if any
         if grid:
             values = grid_values(snapshot, self.quantity)
             vmin, vmax = self.scale.frame_limits(values)
@@ -300,6 +304,12 @@ class GGUIRenderer:
         padded[:len(points)] = self.layout.to_window(points)
         vertices.from_numpy(padded)
         canvas.lines(vertices, width=1.2 / self.layout.size[1], color=(0.0, 0.0, 0.0))
+
+    def close(self) -> None:
+        """Destroy the offscreen window (one GGUI window at a time per process is safe)."""
+        if self.window is not None:
+            self.window.destroy()
+            self.window = None
 
     def write(self, snapshot: dict) -> Path:
         """Render one snapshot offscreen and save ``frame_<index:05d>.png``; return its path."""
