@@ -22,7 +22,7 @@ from pathlib import Path
 from . import backend
 from .config.loading import case_to_yaml
 from .controls import ControlLog
-from .output.ggui import GGUIRenderer
+from .output.ggui import GGUIRenderer, save_window
 from .simulation import SERIES_COLUMNS, InstabilityError, make_solver, prepare_directory
 
 FIELDS = ("phase", "speed", "pressure", "density", "vorticity")
@@ -72,8 +72,8 @@ class Viewer:
             f"control_{name}" for name in s.controls])
         self.vtk = VtkSeries(self.out / "snapshots" / "vtk")
         self.status = "running"
-        self._clock = {"start": time.perf_counter(), "step_s": 0.0, "steps": 0,
-                       "frame_times": []}
+        self._frame_log: list[tuple[int, float, float]] = []  # (steps, step s, frame s)
+        self._pending = [0, 0.0]  # steps and stepping seconds of the frame being drawn
         self.current = snapshot
         self._record_series()
 
@@ -140,8 +140,8 @@ class Viewer:
     def _advance(self, n: int) -> None:
         t0 = time.perf_counter()
         self.solver.step(n)
-        self._clock["step_s"] += time.perf_counter() - t0
-        self._clock["steps"] += n
+        self._pending[0] += n
+        self._pending[1] += time.perf_counter() - t0
         problem = self.solver.stability_problem()
         self.current = self.solver.snapshot()
         self._record_series()
@@ -155,12 +155,16 @@ class Viewer:
                             "steady_change": math.nan})
 
     def rates(self) -> dict:
-        """Solver steps/s (stepping time only) and drawn frames/s (median of recent frames)."""
-        c = self._clock
-        times = sorted(c["frame_times"][-50:])
-        return {"steps_per_s": c["steps"] / c["step_s"] if c["step_s"] > 0 else 0.0,
-                "frames_per_s": 1.0 / times[len(times) // 2] if times else 0.0,
-                "steps": c["steps"], "frames": self.frames_drawn}
+        """Solver steps/s (stepping time only) and frames/s (median frame time), both over the
+        frames after the first, whose time is mostly kernel compilation."""
+        timed = self._frame_log[1:]
+        steps, step_s = sum(f[0] for f in timed), sum(f[1] for f in timed)
+        frame_s = sorted(f[2] for f in timed)
+        return {"steps_per_s": steps / step_s if step_s > 0 else 0.0,
+                "frames_per_s": 1.0 / frame_s[len(frame_s) // 2] if frame_s else 0.0,
+                "draw_ms": 1e3 * sorted(f[2] - f[1] for f in timed)[len(timed) // 2]
+                if timed else 0.0,
+                "steps": self.solver.steps, "frames": self.frames_drawn}
 
     def frame(self) -> Path | None:
         """Advance steps_per_frame steps (unless paused), handle input, draw; the offscreen
@@ -178,13 +182,14 @@ class Viewer:
             frames = self.out / "frames"
             frames.mkdir(exist_ok=True)
             path = frames / f"view_{self.frames_drawn:05d}.png"
-            self.window.save_image(str(path))
+            save_window(self.window, path)
             if self.recording is not None:
                 self.recording.append(path)
         if self.show_window:
             self.window.show()
         self.frames_drawn += 1
-        self._clock["frame_times"].append(time.perf_counter() - t0)
+        self._frame_log.append((*self._pending, time.perf_counter() - t0))
+        self._pending = [0, 0.0]
         return path
 
     def _keys(self) -> None:

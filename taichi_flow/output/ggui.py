@@ -45,6 +45,15 @@ def ggui_available() -> bool:
     return result.returncode == 0 and result.stdout.strip().endswith("ok")
 
 
+def save_window(window, path: Path) -> Path:
+    """The window's current image as an RGB PNG (fast zlib level: Taichi's own writer takes
+    ~0.1 s for a 1290 × 820 frame here, this ~15 ms). Call before ``window.show()``."""
+    rgba = window.get_image_buffer_as_numpy()  # (width, height, 4) floats, y from the bottom
+    rgb = (np.clip(rgba[:, ::-1, :3], 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+    Image.fromarray(np.ascontiguousarray(rgb.transpose(1, 0, 2))).save(path, compress_level=1)
+    return Path(path)
+
+
 def _font(size: int):
     try:
         return ImageFont.load_default(size=size)
@@ -318,6 +327,6 @@ class GGUIRenderer:
             self.open_window(show=False)
         self.draw(self.window.get_canvas(), snapshot)
         path = self.directory / f"frame_{len(self.frames):05d}.png"
-        self.window.save_image(str(path))
+        save_window(self.window, path)
         self.frames.append(path)
         return path
