@@ -4,8 +4,8 @@ The viewer is a client of the solver like any other: it calls ``solver.step(n)``
 ``solver.snapshot()``, ``solver.reset()`` and ``solver.set_control()`` and draws with
 :class:`~taichi_flow.output.ggui.GGUIRenderer`; no GUI code lives in a solver.
 
-Keys: space pause/resume · n single step · r reset · + / − steps per frame ×2 / ÷2 ·
-1–5 field (phase, |u|, p, ρ, vorticity) · p snapshot (PNG + VTK) · v record on/off · Esc quit.
+Keys: space pause/resume · n single step · r reset · ↑ / ↓ steps per frame ×2 / ÷2 ·
+f next field (phase, |u|, p, ρ, vorticity) · p snapshot (PNG + VTK) · v record on/off · Esc quit.
 The panel on the right has the same actions, the live controls (gravity, wall speed, inlet
 velocity) as sliders, and the simulated time, steps/s and frames/s. Every control change is
 appended to ``controls.csv`` (step, time, name, value) and to the run's ``series.csv``;
@@ -203,12 +203,13 @@ class Viewer:
                 self.single_step()
             elif key == "r":
                 self.reset()
-            elif key in ("+", "="):
+            elif key == ti.ui.UP:
                 self.set_steps_per_frame(2 * self.steps_per_frame)
-            elif key == "-":
+            elif key == ti.ui.DOWN:
                 self.set_steps_per_frame(self.steps_per_frame // 2)
-            elif key in "12345" and len(key) == 1 and int(key) <= len(self.fields):
-                self.select(self.fields[int(key) - 1])
+            elif key == "f":  # GGUI reports letters, not digits: f steps through the fields
+                k = self.fields.index(self.quantity)
+                self.select(self.fields[(k + 1) % len(self.fields)])
             elif key == "p":
                 self.snapshot()
             elif key == "v":
@@ -238,13 +239,13 @@ class Viewer:
             if gui.button("Stop recording (v)" if self.recording is not None
                           else "Record movie (v)"):
                 self.toggle_recording()
-            gui.text("steps per frame (+/-):")
+            gui.text("steps per frame (up/down):")
             steps = gui.slider_int("##steps", self.steps_per_frame, 1, 2000)
             if steps != self.steps_per_frame:
                 self.set_steps_per_frame(steps)
-            gui.text("field (1-5):")
-            for k, q in enumerate(self.fields):
-                if gui.checkbox(f"{k + 1} {q}", q == self.quantity) and q != self.quantity:
+            gui.text("field (f):")
+            for q in self.fields:
+                if gui.checkbox(q, q == self.quantity) and q != self.quantity:
                     self.select(q)
             if self.solver.controls:
                 gui.text("live controls (logged):")

@@ -27,6 +27,7 @@ _BAR = 22  # colour bar thickness [px]
 _BAR_SPACE = 130  # room taken by a vertical colour bar and its labels [px]
 _BAR_SPACE_H = 70  # room taken by a horizontal colour bar and its labels [px]
 _WALL_GREY = (115, 115, 115)
+_PANEL_MIN_HEIGHT = 640  # px: the viewer panel with three sliders
 
 _PROBE = ("import taichi as ti; ti.init(arch=ti.cpu, log_level='error'); "
           "w = ti.ui.Window('probe', (16, 16), show_window=False); w.get_canvas(); "
@@ -49,8 +50,9 @@ def save_window(window, path: Path) -> Path:
     """The window's current image as an RGB PNG (fast zlib level: Taichi's own writer takes
     ~0.1 s for a 1290 × 820 frame here, this ~15 ms). Call before ``window.show()``."""
     rgba = window.get_image_buffer_as_numpy()  # (width, height, 4) floats, y from the bottom
-    rgb = (np.clip(rgba[:, ::-1, :3], 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
-    Image.fromarray(np.ascontiguousarray(rgb.transpose(1, 0, 2))).save(path, compress_level=1)
+    rgb = (rgba[..., :3] * 255.0 + 0.5).astype(np.uint8)  # GGUI's buffer is within [0, 1]
+    Image.fromarray(np.ascontiguousarray(rgb.transpose(1, 0, 2)[::-1])).save(
+        path, compress_level=1)
     return Path(path)
 
 
@@ -79,6 +81,8 @@ class FrameLayout:
             height = int(np.clip(height, 240, 1200))
             plot_h = height - m["top"] - m["bottom"] - extra
             plot_w = int(round(plot_h / aspect))
+        if panel_px:  # room for the viewer's whole panel below a flat frame (white space)
+            height = max(height, _PANEL_MIN_HEIGHT)
         height += height % 2
         self.size = (width + panel_px, height)
         self.frame_width = width
@@ -260,8 +264,8 @@ class GGUIRenderer:
             import taichi as ti
 
             target = self._fields["image"] = ti.Vector.field(3, ti.f32, shape=(w, h))
-        target.from_numpy(np.ascontiguousarray(image[::-1].transpose(1, 0, 2), np.float32)
-                          / 255.0)
+        target.from_numpy(np.ascontiguousarray(image[::-1].transpose(1, 0, 2))
+                          .astype(np.float32) * np.float32(1.0 / 255.0))
         canvas.set_image(target)
         if snapshot["kind"] == "grid":
             if self.quantity == "phase":
