@@ -170,11 +170,23 @@ def layered_poiseuille_error(case, snapshot: dict) -> float:
     a, b = case.fluid, case.second_fluid
     fluid_props, second_props = ((f.density, f.density * f.viscosity) for f in (a, b))
     lower, upper = (fluid_props, second_props) if layer.above else (second_props, fluid_props)
-    ux = snapshot["fields"]["u"][..., 0]
-    y = snapshot["origin"][1] + snapshot["spacing"][1] * np.arange(ux.shape[1])
+    if snapshot["kind"] == "particles":  # mean u_x of the fluid particles in rows of Δp
+        fields = snapshot["fields"]
+        fluid = np.asarray(fields["kind"]) == 0
+        rows = case.sph.resolution
+        y_p = np.asarray(snapshot["positions"], dtype=np.float64)[fluid, 1]
+        row = np.clip((y_p / case.domain.size[1] * rows).astype(int), 0, rows - 1)
+        count = np.maximum(np.bincount(row, minlength=rows), 1)
+        profile = np.bincount(row, np.asarray(fields["u"], dtype=np.float64)[fluid, 0],
+                              minlength=rows) / count
+        y = (np.arange(rows) + 0.5) * case.domain.size[1] / rows
+    else:
+        ux = snapshot["fields"]["u"][..., 0]
+        y = snapshot["origin"][1] + snapshot["spacing"][1] * np.arange(ux.shape[1])
+        profile = ux.mean(axis=0)
     exact = layered_poiseuille_velocity(y, case.domain.size[1], layer.level, case.body_force[0],
                                         lower, upper)
-    return relative_l2(ux.mean(axis=0), exact)
+    return relative_l2(profile, exact)
 
 
 def hydrostatic_errors(case, snapshot: dict) -> dict:

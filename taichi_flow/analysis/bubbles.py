@@ -11,7 +11,31 @@ from __future__ import annotations
 import numpy as np
 
 
+def _particle_laplace(snapshot: dict) -> tuple[float, float, float]:
+    """(Δp, R, max |u|) of a particle snapshot: R from the second fluid's area N Δp², Δp from
+    the mean pressures of second-fluid particles within R/2 of its centroid and of fluid
+    particles beyond 1.5 R."""
+    fields = snapshot["fields"]
+    fluid = np.asarray(fields["kind"]) == 0
+    second = fluid & (np.asarray(fields["phase"]) < 0.5)
+    x = np.asarray(snapshot["positions"], dtype=np.float64)
+    p = np.asarray(fields["p"], dtype=np.float64)
+    radius = float(np.sqrt(second.sum() * snapshot["spacing"] ** 2 / np.pi))
+    r = np.hypot(*(x - x[second].mean(axis=0)).T)
+    dp = float(p[second & (r < 0.5 * radius)].mean() - p[fluid & ~second &
+                                                         (r > 1.5 * radius)].mean())
+    speed = np.hypot(*np.asarray(fields["u"], dtype=np.float64)[fluid].T)
+    return dp, radius, float(speed.max())
+
+
 def laplace_errors(snapshot: dict, sigma: float, viscosity: float, density: float) -> dict:
+    if snapshot["kind"] == "particles":
+        dp, radius, u_max = _particle_laplace(snapshot)
+        expected = sigma / radius
+        return {"laplace_rel_error": abs(dp - expected) / expected, "laplace_dp": dp,
+                "laplace_dp_expected": expected, "bubble_radius": radius,
+                "spurious_u_max": u_max,
+                "spurious_capillary_number": u_max * viscosity * density / sigma}
     fields = snapshot["fields"]
     second = 1.0 - np.asarray(fields["phase"], dtype=np.float64)
     p = np.asarray(fields["p"], dtype=np.float64)
@@ -74,8 +98,16 @@ def tip_heights(snapshot: dict) -> tuple[float, float]:
     """Rayleigh–Taylor tips: (highest point of the second fluid, lowest point of ``fluid``).
 
     With ``fluid`` heavy on top, the first is the bubble tip and the second the spike tip;
-    heights come from the phase = ½ crossings along each column.
+    heights come from the phase = ½ crossings along each column; for particles they are the
+    highest second-fluid and lowest fluid particle (± Δp/2, their share of the interface gap).
     """
+    if snapshot["kind"] == "particles":
+        f = snapshot["fields"]
+        fluid = np.asarray(f["kind"]) == 0
+        second = fluid & (np.asarray(f["phase"]) < 0.5)
+        y = np.asarray(snapshot["positions"], dtype=np.float64)[:, 1]
+        half = 0.5 * snapshot["spacing"]
+        return float(y[second].max() + half), float(y[fluid & ~second].min() - half)
     pts = interface_points(snapshot)
     return float(pts[:, 1].max()), float(pts[:, 1].min())
 

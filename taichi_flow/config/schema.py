@@ -237,6 +237,10 @@ class SPH(Strict):
     gamma: float = Field(7.0, ge=1.0, le=10.0, description="Tait exponent (eq. 4.2.1)")
     density_variation: float = Field(0.01, gt=0, le=0.1, description="Δρ of eq. 4.2.2")
     sound_speed: float | None = Field(None, gt=0, description="m/s; overrides eq. 4.2.2")
+    capillary_sound_speed: Literal["with_density_variation", "thesis_literal"] = Field(
+        "with_density_variation", description=(
+            "σ term of eq. 4.2.2: √(σ/(ρ0 L Δρ)) keeps the Laplace pressure within Δρ of ρc² "
+            "(spec §4 item 4); the printed √(σ/(ρ0 L)) lets it exceed B"))
     background_pressure: float = Field(1.0, ge=0, le=1.0,
                                        description="C in p0 = C c² ρ0 / γ (eq. 2.4.6)")
     clamp_negative_pressure: bool = Field(False, description=(
@@ -358,6 +362,28 @@ class Case(Strict):
     output: Output
     analysis: Analysis = Analysis()
 
+    def _multiphase_sph_supported(self):
+        """What multiphase SPH has so far (issue 5): walls and periodic sides, CSF-Π."""
+        for side in SIDES:
+            bc = getattr(self.boundaries, side)
+            if bc.contact_angle is not None:
+                raise ValueError(f"boundaries.{side}.contact_angle: multiphase SPH has no wall "
+                                 "wetting yet (three-phase CSF-Π); use method 'lbm'")
+            if bc.type == "open" or (bc.type == "wall" and bc.velocity is not None):
+                raise ValueError(f"boundaries.{side}: multiphase SPH supports fixed walls and "
+                                 "periodic sides")
+        if self.analysis.slugs or self.analysis.capillary_rise or self.analysis.contact_angle \
+                or self.analysis.inlet_outlet:
+            raise ValueError("analysis: slugs/capillary_rise/contact_angle/inlet_outlet are "
+                             "not available for multiphase SPH yet")
+        if self.analysis.ghia is not None or self.analysis.poiseuille or \
+                self.analysis.hydrostatic or self.analysis.dam_break is not None:
+            raise ValueError("analysis: ghia/poiseuille/hydrostatic/dam_break are single-phase "
+                             "analyses; use analysis.layered_poiseuille or laplace")
+        if self.sph.density != "summation":
+            raise ValueError("sph.density: multiphase SPH uses the number-density summation "
+                             "(Hu & Adams), 'summation'")
+
     @model_validator(mode="after")
     def _method_block(self):
         if getattr(self, self.method) is None:
@@ -384,10 +410,9 @@ class Case(Strict):
                 if getattr(self.analysis, name):
                     raise ValueError(f"analysis.{name}: needs a free surface; implemented for "
                                      "method 'sph' only")
-        if self.second_fluid is not None:
-            if self.method == "sph":
-                raise ValueError("second_fluid: multiphase SPH is not implemented yet (issue 5); "
-                                 "two-phase cases run with method 'lbm'")
+        if self.second_fluid is not None and self.method == "sph":
+            self._multiphase_sph_supported()
+        elif self.second_fluid is not None:
             open_sides = []
             for side in SIDES:
                 bc = getattr(self.boundaries, side)

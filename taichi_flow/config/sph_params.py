@@ -15,7 +15,7 @@ from ..sph.kernels import lattice_number_density, spec
 from .schema import SIDES
 from .units import UnitError, spacing_and_count
 
-DT_VISCOUS, DT_BODY_FORCE, DT_ACOUSTIC = 0.125, 0.25, 0.25
+DT_VISCOUS, DT_BODY_FORCE, DT_ACOUSTIC, DT_SURFACE_TENSION = 0.125, 0.25, 0.25, 0.25
 
 
 @dataclass(frozen=True)
@@ -39,17 +39,31 @@ class SPHSetup:
     dt_limits: dict = field(default_factory=dict)
     steps: int = 0
     sound_speed_terms: dict = field(default_factory=dict)
+    # multiphase (spec §1.3, §4 item 4): per phase (fluid, second_fluid); one phase: length 1
+    rho0_phase: tuple = ()
+    mu_phase: tuple = ()
+    mass_phase: tuple = ()
+    c_phase: tuple = ()
+    sigma: float = 0.0
 
 
 def sound_speed_terms(case) -> dict:
-    """The candidates of the Morris max() rule, eq. 4.2.2 without surface tension."""
+    """The candidates of the Morris max() rule, eq. 4.2.2 (with two fluids: the larger kinematic
+    viscosity and the σ term of the heavier fluid, see sph.capillary_sound_speed)."""
     s = case.sph
     u_ref, l_ref = case.reference.velocity, case.reference.length
     g = math.hypot(*case.body_force)
     d = s.density_variation
-    return {"velocity": u_ref / math.sqrt(d),
-            "body_force": math.sqrt(g * l_ref / d),
-            "viscous": math.sqrt(case.fluid.viscosity * u_ref / (l_ref * d))}
+    fluids = [case.fluid] + ([case.second_fluid] if case.second_fluid is not None else [])
+    nu = max(f.viscosity for f in fluids)
+    terms = {"velocity": u_ref / math.sqrt(d),
+             "body_force": math.sqrt(g * l_ref / d),
+             "viscous": math.sqrt(nu * u_ref / (l_ref * d))}
+    if case.surface_tension > 0:
+        heavy = max(f.density for f in fluids)
+        scale = 1.0 if s.capillary_sound_speed == "thesis_literal" else d
+        terms["surface_tension"] = math.sqrt(case.surface_tension / (heavy * l_ref * scale))
+    return terms
 
 
 def derive_sph(case) -> SPHSetup:
@@ -72,18 +86,34 @@ def derive_sph(case) -> SPHSetup:
                             "SPH supports wall, periodic and open sides (inlet/outlet buffers "
                             "come with the slug-flow cases)")
     terms = sound_speed_terms(case)
-    c = s.sound_speed if s.sound_speed is not None else max(terms.values())
+    fluids = [case.fluid] + ([case.second_fluid] if case.second_fluid is not None else [])
+    heavy = max(f.density for f in fluids)
+    # the heavier fluid takes eq. 4.2.2; every phase then has its B = c_α² ρ0_α / γ equal to
+    # the heavy one's (corrected eq. 4.2.3: c_light = c_heavy √(ρ_heavy / ρ_light), one γ)
+    c_heavy = s.sound_speed if s.sound_speed is not None else max(terms.values())
+    c_phase = tuple(c_heavy * math.sqrt(heavy / f.density) for f in fluids)
     rho0, nu = case.fluid.density, case.fluid.viscosity
+    c = c_phase[0]
     B = c * c * rho0 / s.gamma
     theta = lattice_number_density(s.kernel, s.h_over_dp) / dp**2
     g = math.hypot(*case.body_force)
-    limits = {"viscous": DT_VISCOUS * h * h / nu, "acoustic": DT_ACOUSTIC * h / c}
+    nu_max = max(f.viscosity for f in fluids)
+    limits = {"viscous": DT_VISCOUS * h * h / nu_max, "acoustic": DT_ACOUSTIC * h / max(c_phase)}
     if g > 0:
         limits["body_force"] = DT_BODY_FORCE * math.sqrt(h / g)
+    sigma = case.surface_tension if case.second_fluid is not None else 0.0
+    if sigma > 0:  # eq. 4.2.7 with the lighter fluid's density (spec §1.12)
+        light = min(f.density for f in fluids)
+        limits["surface_tension"] = DT_SURFACE_TENSION * math.sqrt(
+            h**3 * light / (2.0 * math.pi * sigma))
     dt = min(limits.values())
     steps = max(1, int(math.ceil(case.time.t_end / dt - 1e-9)))
     layers = s.wall_layers if s.wall_layers is not None else int(math.ceil(support / dp - 1e-9))
     return SPHSetup(dp=dp, h=h, support=support, kernel=s.kernel, nx=nx, ny=s.resolution,
                     wall_layers=layers, c=c, gamma=s.gamma, rho0=rho0, mu=rho0 * nu, B=B,
                     p0=s.background_pressure * B, theta_lattice=theta, mass=rho0 / theta,
-                    dt=dt, dt_limits=limits, steps=steps, sound_speed_terms=terms)
+                    dt=dt, dt_limits=limits, steps=steps, sound_speed_terms=terms,
+                    rho0_phase=tuple(f.density for f in fluids),
+                    mu_phase=tuple(f.density * f.viscosity for f in fluids),
+                    mass_phase=tuple(f.density / theta for f in fluids), c_phase=c_phase,
+                    sigma=sigma)

@@ -27,7 +27,7 @@ _FIELD = {"density": "rho", "pressure": "p", "phase": "phase"}
 # two clear colours for two-phase frames: light fluid (gas) pale sand, fluid (liquid) deep blue
 PHASE_COLOURS = ("#f3e3bf", "#1d4f91")
 PHASE_CMAP = LinearSegmentedColormap.from_list("phase", PHASE_COLOURS)
-PARTICLE_PHASE_CMAP = ListedColormap(["tab:blue", "tab:orange"])
+PARTICLE_PHASE_CMAP = ListedColormap(["#dcb45a", PHASE_COLOURS[1]])  # discs: a stronger sand
 _WIDTH_IN = 8.0  # figure width [in]; the height follows the first snapshot's aspect ratio
 
 
@@ -89,11 +89,10 @@ class ColourScale:
     def colormap(self, grid: bool):
         """(colormap with NaN as grey 0.6, colorbar label) for a grid or particle snapshot."""
         label, name, _ = QUANTITIES[self.quantity]
-        if self.quantity == "phase" and grid:
-            self.limits = (0.0, 1.0)
-            return PHASE_CMAP.with_extremes(bad="0.6"), "phase: 1 = fluid, 0 = second fluid"
         if self.quantity == "phase":
-            return PARTICLE_PHASE_CMAP, label
+            self.limits = (0.0, 1.0)
+            cmap = PHASE_CMAP if grid else PARTICLE_PHASE_CMAP
+            return cmap.with_extremes(bad="0.6"), "phase: 1 = fluid, 0 = second fluid"
         return matplotlib.colormaps[name].with_extremes(bad="0.6"), label
 
     def frame_limits(self, values: np.ndarray) -> tuple[float, float]:

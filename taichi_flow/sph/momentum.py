@@ -7,6 +7,9 @@ For a fluid particle a and every neighbour b (fluid or wall), with V = 1/Θ:
             q_ab = −α ρ̄ c h (u_ab·x_ab)/(r² + 0.01h²) when u_ab·x_ab < 0
   continuity (switch) dρ_a/dt = ρ_a Σ_b V_b u_ab·∇_a W_ab + δ h c Σ_b V_b 2(ρ_b − ρ_a)
             (x_b − x_a)·∇_a W_ab / r²   (δ-SPH diffusion of Molteni & Colagrossi 2009)
+With two fluids (spec §1.4): μ of a pair is the harmonic mean 2μ_aμ_b/(μ_a + μ_b) (μ_a for a
+wall neighbour, spec §4 item 2), and with σ > 0 the capillary tensor joins the pressure,
+−(1/m_a)Σ_b ((p_a I + Π_a)/Θ_a² + (p_b I + Π_b)/Θ_b²)∇_a W_ab (sph/surface_tension.py).
 The pair force is antisymmetric, so momentum is conserved to round-off (without the correction,
 and with its symmetrised form ½(L_a + L_b)).
 """
@@ -18,8 +21,11 @@ from ..geometry import FLUID
 
 def make_accelerations(state, grid, F, setup, flags, real):
     u, m, vol, rho, p, kind = state.u, state.m, state.vol, state.rho, state.p, state.kind
-    L = state.L
+    L, phase, tension = state.L, state.phase, state.tension
     mu, h, c = setup.mu, setup.h, setup.c
+    two_phase = len(setup.mu_phase) == 2
+    mu_fluid, mu_second = (setup.mu_phase if two_phase else (mu, mu))
+    capillary = tension is not None
     eta2 = (flags.eta * h) ** 2
     av_alpha, delta = flags.artificial_viscosity, flags.density_diffusion
     correction, continuity = flags.kernel_correction, flags.continuity
@@ -44,7 +50,14 @@ def make_accelerations(state, grid, F, setup, flags, real):
             q = -av_alpha * 0.5 * (rho[i] + rho[j]) * c * h * vr / (r * r + av_eps2)
             pair_p += 0.5 * q * (inv_ti2 + inv_tj2)
         x_grad = xij.dot(grad) / (r * r + eta2)  # = F r²/(r² + η²)
-        force = -pair_p * gp + (mu * (inv_ti2 + inv_tj2) * x_grad) * uij
+        mu_ij = ti.cast(mu, real)
+        if ti.static(two_phase):
+            mu_i = ti.select(phase[i] == 0, mu_fluid, mu_second)
+            mu_j = ti.select(phase[j] == 0, mu_fluid, mu_second)
+            mu_ij = ti.select(kind[j] == FLUID, 2.0 * mu_i * mu_j / (mu_i + mu_j), mu_i)
+        force = -pair_p * gp + (mu_ij * (inv_ti2 + inv_tj2) * x_grad) * uij
+        if ti.static(capillary):
+            force -= (tension[i] * inv_ti2 + tension[j] * inv_tj2) @ gp
         acc[0] += force[0]
         acc[1] += force[1]
         if ti.static(continuity):

@@ -20,6 +20,7 @@ from ..config.schema import SIDES
 from ..config.sph_params import derive_sph
 from ..controls import constant_or_live, gravity_controls, wall_speed_control
 from ..geometry import FLUID, box_particles
+from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
 from .corrections import make_gradient_correction
 from .density import make_eos, make_number_density
@@ -28,6 +29,7 @@ from .kernels import make_kernel
 from .momentum import make_accelerations
 from .neighbours import CellGrid
 from .state import ParticleState
+from .surface_tension import make_capillary_tensor
 
 
 class SPHSolver:
@@ -57,8 +59,14 @@ class SPHSolver:
         n = len(layout.positions)
         self.n_fluid = layout.n_fluid
         self.n_wall = n - self.n_fluid
+        self.two_phase = case.second_fluid is not None
+        self.phase = np.zeros(n, dtype=np.int32)  # per layout particle: 0 fluid, 1 second fluid
+        if self.two_phase:
+            fluid = layout.kind == FLUID
+            self.phase[fluid] = inside_second_fluid(case, *layout.positions[fluid].T)
+        has_tension = setup.sigma > 0
         self.state = st = ParticleState(n, real, correction=s.kernel_correction,
-                                        continuity=self.continuity)
+                                        continuity=self.continuity, tension=has_tension)
 
         lo, hi = [], []
         for axis, (a, bnd) in enumerate(layout.bounds):
@@ -103,6 +111,8 @@ class SPHSolver:
             st.a, st.neighbours, st.L
         drho = st.drho if self.continuity else None
 
+        mass_fluid = setup.mass
+
         @ti.func
         def density_loop(n):
             for i in range(n):
@@ -113,7 +123,7 @@ class SPHSolver:
                     else:
                         theta[i] = rho[i] / m[i]
                     vol[i] = 1.0 / theta[i]
-                    p[i] = eos(rho[i])
+                    p[i] = eos(theta[i] * mass_fluid)  # ρ/ρ0_α = Θ/Θ_lattice, any phase
 
         @ti.func
         def wall_loop(n):
@@ -121,8 +131,14 @@ class SPHSolver:
                 if kind[i] != FLUID:
                     wall_update(i)
 
+        capillary = make_capillary_tensor(st, grid, F, setup.sigma, real) if has_tension \
+            else None
+
         @ti.func
         def force_loop(n):
+            if ti.static(has_tension):
+                for i in range(n):
+                    capillary(i)
             if ti.static(corrected):
                 for i in range(n):
                     if kind[i] == FLUID:
@@ -195,6 +211,7 @@ class SPHSolver:
         wall_u = layout.wall_velocity * self._wall_scale()
         u0 = np.where(fluid[:, None], u_init, wall_u)
         rho = np.full(n, setup.rho0)
+        mass = np.asarray(setup.mass_phase)[self.phase]  # m_α = ρ0_α / Θ_lattice (walls: fluid's)
         if self.continuity and gravity[1] < 0 and gravity[0] == 0:
             # hydrostatic start under gravity: p = p0 + ρ0 |g| (y_surface − y), by the inverse EOS
             y_top = case.fluid_region[1][1] if case.fluid_region else case.domain.size[1]
@@ -202,7 +219,8 @@ class SPHSolver:
             rho = setup.rho0 * (ph / setup.B + 1.0) ** (1.0 / setup.gamma)
         self.state.load(x=layout.positions, u=u0, v_half=u0, kind=layout.kind,
                         wall_u=wall_u, wall_n=layout.wall_normal,
-                        m=np.full(n, setup.mass), rho=rho, theta=rho / setup.mass,
+                        m=mass, rho=rho * mass / setup.mass, theta=rho / setup.mass,
+                        phase=self.phase,
                         pid=np.arange(n, dtype=np.int32))
         self._fluid_state(n)
         self.steps, self.time = 0, 0.0
@@ -271,8 +289,8 @@ class SPHSolver:
         if self._host_cache is None or self._host_cache[0] != self.steps:
             st = self.state
             data = {name: st.numpy(name) for name in ("x", "u", "rho", "p", "kind", "pid",
-                                                       "neighbours", "m")}
-            for key in ("x", "u", "rho", "p", "m"):
+                                                       "neighbours", "m", "phase", "theta")}
+            for key in ("x", "u", "rho", "p", "m", "theta"):
                 data[key] = data[key].astype(np.float64)
             self._host_cache = (self.steps, data)
         return self._host_cache[1]
@@ -305,7 +323,9 @@ class SPHSolver:
                 "smoothing_length": self.setup.h, "kernel": self.setup.kernel,
                 "background_pressure": self.setup.p0,
                 "fields": {"u": d["u"], "rho": d["rho"], "p": d["p"], "kind": d["kind"],
-                           "id": d["pid"], "neighbours": d["neighbours"]}}
+                           "id": d["pid"], "neighbours": d["neighbours"],
+                           **({"phase": 1.0 - d["phase"]} if self.two_phase else {})},
+                **({"spacing": self.setup.dp} if self.two_phase else {})}
 
     def diagnostics(self) -> dict:
         d = self._host()
@@ -318,12 +338,19 @@ class SPHSolver:
         return {"time": self.time, "step": self.steps, "mass": float(m.sum()),
                 "kinetic_energy": float(0.5 * (m * speed2).sum()) if finite else math.nan,
                 "max_speed": umax, "mach": umax / self.setup.c,
-                "max_density_variation": float(np.abs(rho / self.setup.rho0 - 1).max())
+                "max_density_variation": float(np.abs(self._density_ratio(d)[fluid] - 1).max())
                 if finite else math.nan,
+                **({"mass_fluid": float(m[d["phase"][fluid] == 0].sum()),
+                    "mass_second_fluid": float(m[d["phase"][fluid] == 1].sum())}
+                   if self.two_phase else {}),
                 "mean_neighbours": float(d["neighbours"][fluid].mean()) if self.steps else None,
                 "front_x": float(d["x"][fluid][:, 0].max()) + 0.5 * self.setup.dp
                 if finite else math.nan,
                 "finite": finite}
+
+    def _density_ratio(self, d: dict) -> np.ndarray:
+        """ρ/ρ0 of each particle's own phase (= Θ/Θ_lattice)."""
+        return d["theta"] / self.setup.theta_lattice
 
     def stability_problem(self) -> str | None:
         """None if healthy, else a diagnosis naming step, time, particle, field and a remedy."""
@@ -345,7 +372,7 @@ class SPHSolver:
             return (f"Mach {mach.max():.3f} > sph.max_mach = {s.max_mach} at particle id "
                     f"{d['pid'][fluid][k]} (x = {d['x'][fluid][k].round(5).tolist()}) at "
                     f"{where}; {knobs}")
-        var = np.abs(d["rho"][fluid] / self.setup.rho0 - 1.0)
+        var = np.abs(self._density_ratio(d)[fluid] - 1.0)
         if var.max() > s.max_density_variation:
             k = int(np.argmax(var))
             return (f"density variation {var.max():.3f} > sph.max_density_variation = "
@@ -371,5 +398,8 @@ class SPHSolver:
                 "sound_speed_terms": s.sound_speed_terms, "B": s.B, "p0": s.p0,
                 "mass": s.mass, "theta_lattice": s.theta_lattice, "dt": s.dt,
                 "dt_limits": s.dt_limits, "density": self.case.sph.density,
+                **({"second_fluid_particles": int(self.phase.sum()), "sigma": s.sigma,
+                    "sound_speed_phase": list(s.c_phase), "mass_phase": list(s.mass_phase),
+                    "mu_phase": list(s.mu_phase)} if self.two_phase else {}),
                 "grid_cells": [self.grid.ncx, self.grid.ncy],
                 "sides": {side: getattr(self.case.boundaries, side).type for side in SIDES}}

@@ -15,11 +15,12 @@ import taichi as ti
 VECTOR_FIELDS = ("x", "u", "v_half", "a", "wall_u", "wall_n")
 SCALAR_FIELDS = ("m", "theta", "vol", "rho", "p")
 CONTINUITY_FIELDS = ("drho", "drho_prev")  # allocated only with the continuity equation
-INT_FIELDS = ("kind", "pid", "neighbours")
+INT_FIELDS = ("kind", "pid", "neighbours", "phase")  # phase: 0 fluid, 1 second fluid
 
 
 class ParticleState:
-    def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False):
+    def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False,
+                 tension: bool = False):
         self.capacity = capacity
         self.n = 0
         self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ())
@@ -30,6 +31,9 @@ class ParticleState:
         for name in INT_FIELDS:
             setattr(self, name, ti.field(ti.i32, capacity))
         self.L = ti.Matrix.field(2, 2, real, capacity) if correction else None
+        # colour normal and capillary tensor Π, recomputed every step (not reordered)
+        self.normal = ti.Vector.field(2, real, capacity) if tension else None
+        self.tension = ti.Matrix.field(2, 2, real, capacity) if tension else None
         self._scratch = {"vector": ti.Vector.field(2, real, capacity),
                          "scalar": ti.field(real, capacity), "int": ti.field(ti.i32, capacity)}
         self._reorder = self._make_reorder()
