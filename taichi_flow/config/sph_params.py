@@ -45,6 +45,7 @@ class SPHSetup:
     mass_phase: tuple = ()
     c_phase: tuple = ()
     sigma: float = 0.0
+    interface_epsilon: float = 0.0  # Pa; 0 = no interface correction
 
 
 def sound_speed_terms(case) -> dict:
@@ -116,4 +117,12 @@ def derive_sph(case) -> SPHSetup:
                     rho0_phase=tuple(f.density for f in fluids),
                     mu_phase=tuple(f.density * f.viscosity for f in fluids),
                     mass_phase=tuple(f.density / theta for f in fluids), c_phase=c_phase,
-                    sigma=sigma)
+                    sigma=sigma, interface_epsilon=_interface_epsilon(case, h))
+
+
+def _interface_epsilon(case, h: float) -> float:
+    """ε of the interface correction: sph.interface_correction, 'auto' = L_ref/h (SI, Pa)."""
+    eps = case.sph.interface_correction
+    if eps is None or case.second_fluid is None:
+        return 0.0
+    return case.reference.length / h if eps == "auto" else float(eps)

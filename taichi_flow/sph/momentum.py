@@ -9,7 +9,9 @@ For a fluid particle a and every neighbour b (fluid or wall), with V = 1/Θ:
             (x_b − x_a)·∇_a W_ab / r²   (δ-SPH diffusion of Molteni & Colagrossi 2009)
 With two fluids (spec §1.4): μ of a pair is the harmonic mean 2μ_aμ_b/(μ_a + μ_b) (μ_a for a
 wall neighbour, spec §4 item 2), and with σ > 0 the capillary tensor joins the pressure,
-−(1/m_a)Σ_b ((p_a I + Π_a)/Θ_a² + (p_b I + Π_b)/Θ_b²)∇_a W_ab (sph/surface_tension.py).
+−(1/m_a)Σ_b ((p_a I + Π_a)/Θ_a² + (p_b I + Π_b)/Θ_b²)∇_a W_ab (sph/surface_tension.py); the
+interface correction (eq. 2.7.21, sign of spec §4 item 5: repulsive) adds
+−(ε/m_a)Σ_{b fluid, other phase}(1/Θ_a² + 1/Θ_b²)∇_a W_ab.
 The pair force is antisymmetric, so momentum is conserved to round-off (without the correction,
 and with its symmetrised form ½(L_a + L_b)).
 """
@@ -26,6 +28,8 @@ def make_accelerations(state, grid, F, setup, flags, real):
     two_phase = len(setup.mu_phase) == 2
     mu_fluid, mu_second = (setup.mu_phase if two_phase else (mu, mu))
     capillary = tension is not None
+    eps_corr = setup.interface_epsilon
+    interface_correction = two_phase and eps_corr > 0
     eta2 = (flags.eta * h) ** 2
     av_alpha, delta = flags.artificial_viscosity, flags.density_diffusion
     correction, continuity = flags.kernel_correction, flags.continuity
@@ -58,6 +62,9 @@ def make_accelerations(state, grid, F, setup, flags, real):
         force = -pair_p * gp + (mu_ij * (inv_ti2 + inv_tj2) * x_grad) * uij
         if ti.static(capillary):
             force -= (tension[i] * inv_ti2 + tension[j] * inv_tj2) @ gp
+        if ti.static(interface_correction):  # fluid pairs of unlike phases push apart
+            unlike = kind[j] == FLUID and phase[j] != phase[i]
+            force -= ti.select(unlike, eps_corr, 0.0) * (inv_ti2 + inv_tj2) * gp
         acc[0] += force[0]
         acc[1] += force[1]
         if ti.static(continuity):

@@ -1,0 +1,130 @@
+"""Multiphase SPH (Hu & Adams number density, CSF-Π): parameters, operator checks, validation."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from taichi_flow import backend
+from taichi_flow.config.loading import CaseError, load_case
+from taichi_flow.config.sph_params import derive_sph
+from taichi_flow.simulation import run
+
+CASES = Path(__file__).resolve().parents[1] / "cases"
+QUICK = ["output.frames=false", "output.vtk=false", "output.movie=false"]
+
+
+def _solver(name, sets):
+    from taichi_flow.sph.solver import SPHSolver
+
+    case = load_case(CASES / name, sets)
+    backend.init(arch="cpu", precision="f64")
+    return SPHSolver(case)
+
+
+def test_equal_background_pressure_sound_speeds_and_masses():
+    case = load_case(CASES / "static-bubble-5-2-sph.yaml")
+    s = derive_sph(case)
+    rho = s.rho0_phase
+    # corrected eq. 4.2.3: every phase has the heavy phase's B = c² ρ0 / γ
+    b = [c * c * r / case.sph.gamma for c, r in zip(s.c_phase, rho, strict=True)]
+    assert b[0] == pytest.approx(b[1], rel=1e-12) and b[0] == pytest.approx(s.B, rel=1e-12)
+    assert s.c_phase[1] == pytest.approx(s.c_phase[0] * np.sqrt(5.0), rel=1e-12)
+    # m_α = ρ0_α / Θ_lattice: ρ = ρ0 of each phase on the initial lattice
+    assert s.mass_phase[0] / s.mass_phase[1] == pytest.approx(5.0)
+    assert "surface_tension" in s.dt_limits and s.dt == min(s.dt_limits.values())
+    assert s.mu_phase == pytest.approx((5.0 * 0.09095, 0.227375))
+
+
+def test_capillary_normals_point_into_the_other_phase_and_vanish_in_the_bulk():
+    solver = _solver("static-bubble-5-2-sph.yaml", ["sph.resolution=30"])
+    solver.step(1)
+    st = solver.state
+    x, n = st.numpy("x"), st.numpy("normal")
+    phase = st.numpy("phase")
+    centre = x[phase == 1].mean(axis=0)
+    r = np.hypot(*(x - centre).T)
+    radial = ((x - centre) * n).sum(axis=1) / np.maximum(r, 1e-12)
+    support = solver.setup.support
+    near = np.linalg.norm(n, axis=1) > 0
+    edge = 0.165  # the square's half side
+    # second fluid (inside) points outwards, fluid (outside) inwards, wherever n ≠ 0
+    assert (radial[near & (phase == 1)] > 0).all()
+    assert (radial[near & (phase == 0)] < 0).all()
+    # zero farther than κh from the other phase (the square's sides, max-norm distance)
+    dist = np.abs(np.max(np.abs(x - centre), axis=1) - edge)
+    assert not near[dist > support + solver.setup.dp].any()
+    assert near[dist < 0.5 * solver.setup.dp].all()
+    # Π is trace-free
+    tension = st.numpy("tension")
+    assert np.abs(np.trace(tension, axis1=1, axis2=2)).max() < 1e-9
+
+
+def test_surface_tension_and_pressure_conserve_momentum():
+    solver = _solver("static-bubble-5-2-sph.yaml", ["sph.resolution=30"])
+    st = solver.state
+    rng = np.random.default_rng(3)
+    u0 = 1e-3 * rng.standard_normal((st.n, 2))
+    u0 -= (st.numpy("m")[:, None] * u0).sum(axis=0) / st.numpy("m").sum()
+    st.load(u=u0, v_half=u0)
+    solver.step(40)
+    m, u = st.numpy("m"), st.numpy("u")
+    momentum = (m[:, None] * u).sum(axis=0)
+    scale = (m[:, None] * np.abs(u)).sum()
+    assert scale > 0 and np.abs(momentum).max() / scale < 1e-12
+
+
+def test_static_bubble_pressure_jump_short_run(tmp_path):
+    case = load_case(CASES / "static-bubble-5-2-sph.yaml",
+                     QUICK + ["sph.resolution=40", "time.t_end=0.6"])
+    m = run(case, tmp_path, progress=False).summary["metrics"]
+    # a 40² square relaxing for 0.6 s: within 10 % of Laplace already (60² at 1 s: 2.3 %)
+    assert m["laplace_rel_error"] < 0.10, m
+    assert m["spurious_capillary_number"] < 0.01
+
+
+def test_multiphase_sph_rejects_what_it_does_not_have():
+    with pytest.raises(CaseError, match="contact_angle: multiphase SPH has no wall wetting"):
+        load_case(CASES / "layered-poiseuille-sph.yaml", [
+            "boundaries.bottom={type: wall, contact_angle: 60}"])
+    with pytest.raises(CaseError, match="sph.density: multiphase SPH uses the number-density"):
+        load_case(CASES / "static-bubble-5-2-sph.yaml", ["sph.density=continuity"])
+
+
+@pytest.mark.validation
+def test_static_bubble_5_2_at_60(tmp_path):
+    case = load_case(CASES / "static-bubble-5-2-sph.yaml", QUICK)
+    m = run(case, tmp_path, progress=False).summary["metrics"]
+    assert m["laplace_rel_error"] < 0.03, m
+
+
+@pytest.mark.validation
+def test_layered_poiseuille_density_ratio_5(tmp_path):
+    case = load_case(CASES / "layered-poiseuille-sph.yaml", QUICK)
+    m = run(case, tmp_path, progress=False).summary["metrics"]
+    assert m["profile_l2"] < 0.03, m
+
+
+def test_interface_correction_pushes_unlike_phases_apart_and_only_there():
+    sets = ["sph.resolution=30", "surface_tension=0.0"]
+    plain = _solver("static-bubble-5-2-sph.yaml", sets)
+    plain.step(1)
+    a0, x, phase = plain.state.numpy("a"), plain.state.numpy("x"), plain.state.numpy("phase")
+    pid0 = plain.state.numpy("pid")
+    corrected = _solver("static-bubble-5-2-sph.yaml", sets + ["sph.interface_correction=auto"])
+    assert corrected.setup.interface_epsilon == pytest.approx(0.33 / corrected.setup.h)
+    corrected.step(1)
+    a1 = corrected.state.numpy("a")[np.argsort(corrected.state.numpy("pid"))]
+    a0 = a0[np.argsort(pid0)]
+    x, phase = x[np.argsort(pid0)], phase[np.argsort(pid0)]
+    da = a1 - a0
+    centre = x[phase == 1].mean(axis=0)
+    radial = ((x - centre) * da).sum(axis=1)
+    touched = np.linalg.norm(da, axis=1) > 1e-9 * np.abs(a1).max()
+    edge = np.abs(np.max(np.abs(x - centre), axis=1) - 0.165)
+    assert not touched[edge > corrected.setup.support + corrected.setup.dp].any()
+    # inside particles are pushed inwards, outside ones outwards: apart, across the interface
+    assert (radial[touched & (phase == 1)] < 0).all()
+    assert (radial[touched & (phase == 0)] > 0).all()
+    m = corrected.state.numpy("m")[np.argsort(corrected.state.numpy("pid"))]
+    assert np.abs((m[:, None] * da).sum(axis=0)).max() < 1e-12 * (m[:, None] * np.abs(da)).sum()
