@@ -1,0 +1,77 @@
+"""Multiphase SPH throughput at ~10⁵ particles, with and without each optional term.
+
+The static bubble of cases/static-bubble-5-2-sph.yaml (periodic box, no walls) at 316² = 99 856
+particles, f64 and f32, one process: one phase (no second fluid, no σ: the single-phase path),
+two phases without σ (harmonic-mean viscosity and the phase field only), + CSF-Π surface tension
+(normals and Π pass), + interface correction, + kernel-gradient correction. Median of
+``--repeats`` timings of whole fused steps after compilation, particle-steps/s and the mean
+neighbour count. Writes benchmarks/results/sph-multiphase-throughput.md.
+
+    python benchmarks/sph_multiphase_throughput.py [--resolution 316] [--repeats 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+from pathlib import Path
+
+from sph_throughput import timed_steps
+
+from taichi_flow import backend
+from taichi_flow.config import load_case
+from taichi_flow.sph.solver import SPHSolver
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results"
+VARIANTS = [  # label, overrides
+    ("one phase (single-phase path)", ["second_fluid=null", "surface_tension=0.0",
+                                       "analysis.laplace=false"]),
+    ("two phases, σ = 0", ["surface_tension=0.0"]),
+    ("two phases + CSF-Π", []),
+    ("+ interface correction", ["sph.interface_correction=auto"]),
+    ("+ kernel-gradient correction", ["sph.interface_correction=auto",
+                                      "sph.kernel_correction=true"]),
+]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--resolution", type=int, default=316)
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--seconds", type=float, default=4.0)
+    p.add_argument("--precisions", nargs="+", default=["f64", "f32"])
+    args = p.parse_args()
+    rows = []
+    for precision in args.precisions:
+        backend.init(arch="cpu", precision=precision)
+        for label, sets in VARIANTS:
+            case = load_case(ROOT / "cases" / "static-bubble-5-2-sph.yaml",
+                             [f"sph.resolution={args.resolution}", *sets])
+            solver = SPHSolver(case)
+            rate, n = timed_steps(solver, args.seconds, args.repeats)
+            neighbours = solver.diagnostics()["mean_neighbours"]
+            rows.append((precision, label, solver.work_per_step, rate, neighbours, n))
+            print(f"{precision} {label:32s} {solver.work_per_step} particles  "
+                  f"{rate / 1e6:.3f} M particle-steps/s  neighbours {neighbours:.1f}", flush=True)
+    lines = ["# Multiphase SPH throughput by feature (static bubble, periodic, no walls)\n",
+             f"- {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, {os.cpu_count()} "
+             f"cores, CPU backend; `python benchmarks/sph_multiphase_throughput.py --resolution "
+             f"{args.resolution} --repeats {args.repeats}`; median of the repeats, whole fused "
+             "steps after compilation.", "",
+             "| precision | variant | particles | M particle-steps/s | relative to one phase "
+             "| mean neighbours | steps per timing |", "|---|---|---|---|---|---|---|"]
+    base = {}
+    for precision, label, n, rate, neighbours, steps in rows:
+        base.setdefault(precision, rate)
+        lines.append(f"| {precision} | {label} | {n} | {rate / 1e6:.3f} | "
+                     f"{rate / base[precision]:.2f} | {neighbours:.1f} | {steps} |")
+    RESULTS.mkdir(exist_ok=True)
+    (RESULTS / "sph-multiphase-throughput.md").write_text("\n".join(lines) + "\n")
+    print(f"wrote {RESULTS / 'sph-multiphase-throughput.md'}")
+
+
+if __name__ == "__main__":
+    main()
