@@ -128,3 +128,19 @@ def test_interface_correction_pushes_unlike_phases_apart_and_only_there():
     assert (radial[touched & (phase == 0)] > 0).all()
     m = corrected.state.numpy("m")[np.argsort(corrected.state.numpy("pid"))]
     assert np.abs((m[:, None] * da).sum(axis=0)).max() < 1e-12 * (m[:, None] * np.abs(da)).sum()
+
+
+def test_shifting_keeps_particles_inside_the_walls_and_off_each_other():
+    solver = _solver("layered-poiseuille-sph.yaml", ["sph.shifting=true"])
+    solver.step(400)
+    st = solver.state
+    fluid = st.numpy("kind") == 0
+    y = st.numpy("x")[fluid, 1]
+    assert y.min() > 0.0 and y.max() < 0.1  # no fluid particle crossed a wall line
+    # the shift really acted: the layers are sheared, and it stays small (≤ 0.1 Δp per step)
+    assert np.abs(st.numpy("shift")[fluid]).max() <= 0.1 * solver.setup.dp * (1 + 1e-12)
+    assert np.abs(st.numpy("shift")[fluid]).max() > 0.0
+    x = st.numpy("x")[fluid]
+    d = np.hypot(*(x[:, None, :] - x[None, :, :]).transpose(2, 0, 1))
+    np.fill_diagonal(d, np.inf)
+    assert d.min() > 0.5 * solver.setup.dp  # no two particles piled up

@@ -237,6 +237,10 @@ class SPH(Strict):
     gamma: float = Field(7.0, ge=1.0, le=10.0, description="Tait exponent (eq. 4.2.1)")
     density_variation: float = Field(0.01, gt=0, le=0.1, description="Δρ of eq. 4.2.2")
     sound_speed: float | None = Field(None, gt=0, description="m/s; overrides eq. 4.2.2")
+    shifting: bool = Field(False, description="Mokos 2016 multiphase particle shifting")
+    shifting_coefficient: float = Field(2.0, gt=0, le=10.0, description="A_s in D = A_s h|u|Δt")
+    shifting_alpha_n: float = Field(0.1, ge=0, le=1.0, description=(
+        "α_n: share of the normal shift kept for heavy particles at the interface"))
     interface_correction: float | Literal["auto"] | None = Field(None, description=(
         "ε [Pa] of the interface (fragmentation) correction −(ε/m_a)Σ_{b∉Ω_a}(Θ_a⁻² + Θ_b⁻²)"
         "∇W (thesis eq. 2.7.21 with the spec's sign); 'auto' = L_ref/h (Szewc 2016); off if "

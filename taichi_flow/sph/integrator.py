@@ -12,8 +12,11 @@ scales the new velocities during an optional settling phase (dynamic relaxation)
 import taichi as ti
 
 
-def make_leapfrog(state, periodic, lengths, continuity: bool):
+def make_leapfrog(state, periodic, lengths, continuity: bool, shifting: bool = False):
+    """``advance(i, dt, first, damping)``; with ``shifting`` the particle also moves by
+    state.shift (sph/shifting.py) after the drift."""
     x, u, v_half, a, rho = state.x, state.u, state.v_half, state.a, state.rho
+    shift = state.shift
     drho, drho_prev = (state.drho, state.drho_prev) if continuity else (None, None)
     px, py = periodic
     lx, ly = lengths
@@ -25,6 +28,8 @@ def make_leapfrog(state, periodic, lengths, continuity: bool):
         if first:
             vh = u[i] + 0.5 * dt * ai
         xi = x[i] + dt * vh
+        if ti.static(shifting):
+            xi += shift[i]
         if ti.static(px):
             xi[0] -= lx * ti.floor(xi[0] / lx)
         if ti.static(py):

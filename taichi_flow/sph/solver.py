@@ -28,6 +28,7 @@ from .integrator import make_leapfrog
 from .kernels import make_kernel
 from .momentum import make_accelerations
 from .neighbours import CellGrid
+from .shifting import make_shifting
 from .state import ParticleState
 from .surface_tension import make_capillary_tensor
 
@@ -66,7 +67,8 @@ class SPHSolver:
             self.phase[fluid] = inside_second_fluid(case, *layout.positions[fluid].T)
         has_tension = setup.sigma > 0
         self.state = st = ParticleState(n, real, correction=s.kernel_correction,
-                                        continuity=self.continuity, tension=has_tension)
+                                        continuity=self.continuity, tension=has_tension,
+                                        shifting=s.shifting)
 
         lo, hi = [], []
         for axis, (a, bnd) in enumerate(layout.bounds):
@@ -105,7 +107,11 @@ class SPHSolver:
         correction = make_gradient_correction(st, grid, F, real) if s.kernel_correction \
             else None
         accelerations = make_accelerations(st, grid, F, setup, flags, real)
-        leapfrog = make_leapfrog(st, periodic, lengths, self.continuity)
+        leapfrog = make_leapfrog(st, periodic, lengths, self.continuity, s.shifting)
+        shifting = s.shifting
+        displacement = make_shifting(st, grid, F, setup, s.shifting_coefficient,
+                                     s.shifting_alpha_n, real) if shifting else None
+        shift = st.shift
         summation, corrected = not self.continuity, s.kernel_correction
         kind, theta, vol, rho, p, m, a, nb, L = st.kind, st.theta, st.vol, st.rho, st.p, st.m, \
             st.a, st.neighbours, st.L
@@ -153,6 +159,10 @@ class SPHSolver:
 
         @ti.func
         def integrate_loop(n, dt, first, damping):
+            if ti.static(shifting):  # δr at x^n for every particle, before any of them moves
+                for i in range(n):
+                    if kind[i] == FLUID:
+                        shift[i] = displacement(i, dt)
             for i in range(n):
                 if kind[i] == FLUID:
                     leapfrog(i, dt, first, damping)

@@ -20,7 +20,7 @@ INT_FIELDS = ("kind", "pid", "neighbours", "phase")  # phase: 0 fluid, 1 second 
 
 class ParticleState:
     def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False,
-                 tension: bool = False):
+                 tension: bool = False, shifting: bool = False):
         self.capacity = capacity
         self.n = 0
         self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ())
@@ -34,6 +34,7 @@ class ParticleState:
         # colour normal and capillary tensor Π, recomputed every step (not reordered)
         self.normal = ti.Vector.field(2, real, capacity) if tension else None
         self.tension = ti.Matrix.field(2, 2, real, capacity) if tension else None
+        self.shift = ti.Vector.field(2, real, capacity) if shifting else None  # δr, per step
         self._scratch = {"vector": ti.Vector.field(2, real, capacity),
                          "scalar": ti.field(real, capacity), "int": ti.field(ti.i32, capacity)}
         self._reorder = self._make_reorder()
