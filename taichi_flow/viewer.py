@@ -48,7 +48,8 @@ class Viewer:
         default = max(1, min(500, round(case.output.interval / s.dt / 10)))
         self.steps_per_frame = int(steps_per_frame or default)
         two_phase = case.second_fluid is not None
-        self.fields = FIELDS if two_phase else FIELDS[1:]
+        self.fields = tuple(f for f in FIELDS if (two_phase or f != "phase")
+                            and (case.method == "lbm" or f != "vorticity"))  # no SPH vorticity
         self.quantity = quantity or ("phase" if two_phase else case.output.frame_quantity)
         if self.quantity not in self.fields:
             raise ValueError(f"field {self.quantity!r} is not shown for this case; "

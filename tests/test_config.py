@@ -105,7 +105,8 @@ SPH_BAD = {
     "slip wall moving": (["boundaries.top.slip=true"], "free-slip wall cannot move"),
     "velocity inlet in sph": (["boundaries.left.type=velocity",
                                "boundaries.left.velocity=[1.0, 0.0]"], "SPH supports"),
-    "second fluid in sph": ([f"second_fluid={{{_BUBBLE}}}"], "multiphase SPH is not"),
+    "second fluid, moving lid, sph": ([f"second_fluid={{{_BUBBLE}}}"],
+                                      "multiphase SPH supports fixed walls"),
 }
 
 

@@ -99,6 +99,10 @@ def test_ggui_particle_frame_matches_matplotlib(tmp_path):
     mpl, axes = _matplotlib_frame(tmp_path, viewer)
     diff = _compare(path, viewer.renderers["speed"].layout.plot, mpl, axes)
     assert diff < PARTICLE_TOLERANCE, diff
+    assert viewer.fields == ("speed", "pressure", "density")  # no phase, no SPH vorticity
+    for field in viewer.fields:  # every field the panel offers draws
+        viewer.select(field)
+        assert viewer.frame().stat().st_size > 0
     viewer.run(max_frames=1)
 
 
