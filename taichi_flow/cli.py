@@ -16,11 +16,18 @@ from . import __version__
 from .config.loading import CaseError, load_case
 
 
-def _run(args) -> int:
+def _load(args):
+    """The case of ``args.case`` with ``--set`` applied, or None after printing the error."""
     try:
-        case = load_case(args.case, args.set or ())
+        return load_case(args.case, args.set or ())
     except CaseError as err:
         print(f"error: {err}", file=sys.stderr)
+        return None
+
+
+def _run(args) -> int:
+    case = _load(args)
+    if case is None:
         return 2
     from .simulation import InstabilityError, RunDirectoryError, run
 
@@ -60,10 +67,8 @@ def _run(args) -> int:
 
 
 def _view(args) -> int:
-    try:
-        case = load_case(args.case, args.set or ())
-    except CaseError as err:
-        print(f"error: {err}", file=sys.stderr)
+    case = _load(args)
+    if case is None:
         return 2
     from .output.ggui import ggui_available
     from .simulation import RunDirectoryError

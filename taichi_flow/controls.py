@@ -31,6 +31,16 @@ class Control:
         return value
 
 
+def update_control(controls: dict[str, Control], name: str, value: float) -> Control:
+    """Set ``controls[name]`` to ``value`` after checking name and range; return it."""
+    if name not in controls:
+        raise ValueError(f"unknown control {name!r}; this run has: "
+                         f"{', '.join(controls) or 'none (build the solver with live=True)'}")
+    control = controls[name]
+    control.value = control.checked(value)
+    return control
+
+
 def gravity_controls(body_force) -> list[Control]:
     """gravity_x / gravity_y within ±2|g| of the case's body force (none without gravity)."""
     g = math.hypot(*body_force)

@@ -22,7 +22,7 @@ import taichi as ti
 from .. import backend
 from ..config.schema import SIDES
 from ..config.units import derive
-from ..controls import gravity_controls, wall_speed_control
+from ..controls import gravity_controls, update_control, wall_speed_control
 from . import lattice
 from .boundaries import SideSpec, make_boundaries
 from .collision import make_collide
@@ -193,11 +193,7 @@ class LBMSolver:
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
-        if name not in self.controls:
-            raise ValueError(f"unknown control {name!r}; this run has: "
-                             f"{', '.join(self.controls) or 'none (build with live=True)'}")
-        control = self.controls[name]
-        control.value = control.checked(value)
+        control = update_control(self.controls, name, value)
         if name.startswith("gravity_"):
             acc = [self.controls[f"gravity_{a}"].value for a in "xy"]
             self._live_force[None] = [self.units.acceleration_to_lattice(a) for a in acc]

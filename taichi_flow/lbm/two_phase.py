@@ -40,7 +40,12 @@ import taichi as ti
 from .. import backend
 from ..config.cgm_params import derive_colour_gradient
 from ..config.schema import SIDES
-from ..controls import constant_or_live, gravity_controls, inlet_scale_control
+from ..controls import (
+    constant_or_live,
+    gravity_controls,
+    inlet_scale_control,
+    update_control,
+)
 from ..geometry.regions import second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -622,11 +627,7 @@ class ColourGradientSolver:
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
-        if name not in self.controls:
-            raise ValueError(f"unknown control {name!r}; this run has: "
-                             f"{', '.join(self.controls) or 'none (build with live=True)'}")
-        control = self.controls[name]
-        control.value = control.checked(value)
+        control = update_control(self.controls, name, value)
         if name.startswith("gravity_"):
             acc = [self.controls[f"gravity_{a}"].value for a in "xy"]
             self._live_gravity[None] = [self.units.acceleration_to_lattice(a) for a in acc]

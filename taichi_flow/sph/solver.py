@@ -18,7 +18,12 @@ import taichi as ti
 from .. import backend
 from ..config.schema import SIDES
 from ..config.sph_params import derive_sph
-from ..controls import constant_or_live, gravity_controls, wall_speed_control
+from ..controls import (
+    constant_or_live,
+    gravity_controls,
+    update_control,
+    wall_speed_control,
+)
 from ..geometry import FLUID, box_particles
 from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
@@ -243,11 +248,7 @@ class SPHSolver:
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
-        if name not in self.controls:
-            raise ValueError(f"unknown control {name!r}; this run has: "
-                             f"{', '.join(self.controls) or 'none (build with live=True)'}")
-        control = self.controls[name]
-        control.value = control.checked(value)
+        update_control(self.controls, name, value)
         if name.startswith("gravity_"):
             self._live_gravity[None] = [self.controls[f"gravity_{a}"].value for a in "xy"]
         else:  # wall particles are reordered: their case velocity is found through the id
