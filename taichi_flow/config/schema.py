@@ -371,19 +371,16 @@ class Case(Strict):
     analysis: Analysis = Analysis()
 
     def _multiphase_sph_supported(self):
-        """What multiphase SPH has so far (issue 5): walls and periodic sides, CSF-Π."""
+        """What multiphase SPH has so far (issue 5): fixed walls (with a contact angle: three-phase
+        CSF-Π) and periodic sides."""
         for side in SIDES:
             bc = getattr(self.boundaries, side)
-            if bc.contact_angle is not None:
-                raise ValueError(f"boundaries.{side}.contact_angle: multiphase SPH has no wall "
-                                 "wetting yet (three-phase CSF-Π); use method 'lbm'")
             if bc.type == "open" or (bc.type == "wall" and bc.velocity is not None):
                 raise ValueError(f"boundaries.{side}: multiphase SPH supports fixed walls and "
                                  "periodic sides")
-        if self.analysis.slugs or self.analysis.capillary_rise or self.analysis.contact_angle \
-                or self.analysis.inlet_outlet:
-            raise ValueError("analysis: slugs/capillary_rise/contact_angle/inlet_outlet are "
-                             "not available for multiphase SPH yet")
+        if self.analysis.slugs or self.analysis.capillary_rise or self.analysis.inlet_outlet:
+            raise ValueError("analysis: slugs/capillary_rise/inlet_outlet are not available for "
+                             "multiphase SPH yet")
         if self.analysis.ghia is not None or self.analysis.poiseuille or \
                 self.analysis.hydrostatic or self.analysis.dam_break is not None:
             raise ValueError("analysis: ghia/poiseuille/hydrostatic/dam_break are single-phase "

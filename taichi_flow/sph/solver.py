@@ -38,6 +38,20 @@ from .state import ParticleState
 from .surface_tension import make_capillary_tensor
 
 
+def wall_contact_tension(case, layout, sigma: float) -> np.ndarray:
+    """σ^{s,second fluid} = σ cos θ per particle (Young with σ^{s,fluid} = 0, θ through ``fluid``,
+    spec §4 item 9), from the contact angle of the wall a particle belongs to; 0 elsewhere."""
+    out = np.zeros(len(layout.positions))
+    for side, normal in (("left", (-1, 0)), ("right", (1, 0)), ("bottom", (0, -1)),
+                         ("top", (0, 1))):
+        angle = getattr(case.boundaries, side).contact_angle
+        if angle is None or sigma == 0.0:
+            continue
+        mine = (layout.kind != FLUID) & np.all(layout.wall_normal == normal, axis=1)
+        out[mine] = sigma * np.cos(np.radians(angle))
+    return out
+
+
 class SPHSolver:
     """Single-phase WCSPH for one :class:`~taichi_flow.config.Case` (backend.init first)."""
 
@@ -71,9 +85,12 @@ class SPHSolver:
             fluid = layout.kind == FLUID
             self.phase[fluid] = inside_second_fluid(case, *layout.positions[fluid].T)
         has_tension = setup.sigma > 0
+        self.wall_sigma = wall_contact_tension(case, layout, setup.sigma)
+        has_wetting = has_tension and bool(np.any(self.wall_sigma != 0.0))
         self.state = st = ParticleState(n, real, correction=s.kernel_correction,
                                         continuity=self.continuity, tension=has_tension,
-                                        shifting=s.shifting)
+                                        shifting=s.shifting, wetting=has_wetting)
+        self.has_wetting = has_wetting
 
         lo, hi = [], []
         for axis, (a, bnd) in enumerate(layout.bounds):
@@ -142,8 +159,8 @@ class SPHSolver:
                 if kind[i] != FLUID:
                     wall_update(i)
 
-        capillary = make_capillary_tensor(st, grid, F, setup.sigma, real) if has_tension \
-            else None
+        capillary = make_capillary_tensor(st, grid, F, setup.sigma, has_wetting, real) \
+            if has_tension else None
 
         @ti.func
         def force_loop(n):
@@ -236,6 +253,7 @@ class SPHSolver:
                         wall_u=wall_u, wall_n=layout.wall_normal,
                         m=mass, rho=rho * mass / setup.mass, theta=rho / setup.mass,
                         phase=self.phase,
+                        **({"wall_sigma": self.wall_sigma} if self.has_wetting else {}),
                         pid=np.arange(n, dtype=np.int32))
         self._fluid_state(n)
         self.steps, self.time = 0, 0.0

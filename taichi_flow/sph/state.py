@@ -20,10 +20,11 @@ INT_FIELDS = ("kind", "pid", "neighbours", "phase")  # phase: 0 fluid, 1 second 
 
 class ParticleState:
     def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False,
-                 tension: bool = False, shifting: bool = False):
+                 tension: bool = False, shifting: bool = False, wetting: bool = False):
         self.capacity = capacity
         self.n = 0
-        self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ())
+        self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ()) + \
+            (("wall_sigma",) if wetting else ())  # σ^{s,second fluid} of a wall particle
         for name in VECTOR_FIELDS:
             setattr(self, name, ti.Vector.field(2, real, capacity))
         for name in self.scalar_fields:
