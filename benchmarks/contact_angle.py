@@ -1,11 +1,12 @@
 """Droplet on a wall: observed vs prescribed contact angle (thesis §4.3.3, Fig. 4.31).
 
-Runs cases/contact-angle-lbm.yaml for each prescribed angle, measures the angle of the steady
-droplet (circle fitted to the interface, through the droplet), prints the table with the linear
-fit (slope, R²) and the mean absolute error, and writes benchmarks/results/contact-angle-lbm.md
-and .png.
+Runs cases/contact-angle-<method>.yaml for each prescribed angle, measures the angle of the
+steady droplet (circle fitted to the interface, through the droplet), prints the table with the
+linear fit (slope, R²) and the mean absolute error, and writes
+benchmarks/results/contact-angle-<method>.md and .png.
 
-    python benchmarks/contact_angle.py [--angles 30 60 90 120 150] [--set key=value ...]
+    python benchmarks/contact_angle.py [--method lbm|sph] [--angles 30 60 90 120 150]
+                                       [--set key=value ...]
 """
 
 from __future__ import annotations
@@ -33,17 +34,19 @@ def main() -> None:
     p.add_argument("--angles", type=float, nargs="+", default=[30, 60, 90, 120, 150])
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--suffix", default="", help="appended to the result file names")
+    p.add_argument("--method", choices=("lbm", "sph"), default="lbm")
     args = p.parse_args()
     RESULTS.mkdir(exist_ok=True)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for theta in args.angles:
-            case = load_case(ROOT / "cases" / "contact-angle-lbm.yaml",
+            case = load_case(ROOT / "cases" / f"contact-angle-{args.method}.yaml",
                              [f"boundaries.bottom.contact_angle={theta}", "output.frames=false",
                               "output.vtk=false", *args.set])
             s = run(case, Path(tmp) / f"a{theta:g}", progress=False).summary
             got = s["metrics"]["contact_angle_deg"]
-            rows.append((theta, got, s["wall_time_s"], s["mlups"]))
+            rows.append((theta, got, s["wall_time_s"],
+                         s["mlups"] if args.method == "lbm" else s["particle_steps_per_s"]))
             print(f"θ = {theta:6.1f}°  observed {got:7.2f}°  error {got - theta:+6.2f}°  "
                   f"wall {s['wall_time_s']:.1f} s", flush=True)
     x, y = np.array([r[0] for r in rows]), np.array([r[1] for r in rows])
@@ -52,32 +55,38 @@ def main() -> None:
     mae = float(np.abs(y - x).mean())
     print(f"linear fit: observed = {slope:.4f} θ + {intercept:.3f}°, R² = {r2:.5f}; "
           f"mean |error| = {mae:.2f}°")
-    lines = ["# Contact angle (LBM, colour gradient, gradient re-orientation): observed vs "
-             "prescribed\n",
+    model = {"lbm": "LBM, colour gradient, wetting per case", "sph": "SPH, three-phase CSF-Π, "
+             "σ^{s,second} = σ cos θ"}[args.method]
+    speed = "MLUPS" if args.method == "lbm" else "particle-steps/s"
+    lines = [f"# Contact angle ({model}): observed vs prescribed\n",
              f"- date {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, command "
-             f"`python benchmarks/contact_angle.py --angles {' '.join(f'{a:g}' for a in x)}"
+             f"`python benchmarks/contact_angle.py --method {args.method} --angles "
+             f"{' '.join(f'{a:g}' for a in x)}"
              f"{''.join(' --set ' + s for s in args.set)}"
              f"{' --suffix=' + args.suffix if args.suffix else ''}`",
-             "- case cases/contact-angle-lbm.yaml (100², density/viscosity ratio 1, La = 15); "
-             "angle through the droplet from a circle fitted to the phase = ½ contour.",
+             f"- case cases/contact-angle-{args.method}.yaml (density/viscosity ratio 1, La = 15); "
+             "angle through the droplet from a circle fitted to the phase = ½ contour (SPH: of "
+             "the particle phase on a grid of one spacing).",
              f"- linear fit observed = {slope:.4f} θ + {intercept:.3f}°, **R² = {r2:.5f}**, "
-             f"**mean |error| = {mae:.2f}°** (issue 4: R² ≥ 0.99, ≤ 3°; thesis R² ≥ 0.99)", "",
-             "| prescribed θ [°] | observed θ [°] | error [°] | wall [s] | MLUPS |",
+             f"**mean |error| = {mae:.2f}°** (issue 4: R² ≥ 0.99, ≤ 3°; issue 5: R² ≥ 0.99, "
+             "≤ 5°; thesis R² ≥ 0.99)", "",
+             f"| prescribed θ [°] | observed θ [°] | error [°] | wall [s] | {speed} |",
              "|---|---|---|---|---|"]
-    lines += [f"| {a:g} | {b:.2f} | {b - a:+.2f} | {w:.1f} | {m:.2f} |" for a, b, w, m in rows]
-    (RESULTS / f"contact-angle-lbm{args.suffix}.md").write_text("\n".join(lines) + "\n")
-    (RESULTS / f"contact-angle-lbm{args.suffix}.json").write_text(json.dumps(
+    lines += [f"| {a:g} | {b:.2f} | {b - a:+.2f} | {w:.1f} | {m:.3g} |" for a, b, w, m in rows]
+    stem = RESULTS / f"contact-angle-{args.method}{args.suffix}"
+    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    stem.with_suffix(".json").write_text(json.dumps(
         {"rows": rows, "slope": slope, "intercept": intercept, "r2": r2, "mae_deg": mae}))
     fig = Figure(figsize=(5, 4.5), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     ax.plot([0, 180], [0, 180], "k--", lw=0.8, label="observed = prescribed")
-    ax.plot(x, y, "o", label=f"LBM, R² = {r2:.4f}")
+    ax.plot(x, y, "o", label=f"{args.method.upper()}, R² = {r2:.4f}")
     ax.set_xlabel("prescribed θ [°]")
     ax.set_ylabel("observed θ [°]")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.savefig(RESULTS / f"contact-angle-lbm{args.suffix}.png", dpi=110)
+    fig.savefig(stem.with_suffix(".png"), dpi=110)
 
 
 if __name__ == "__main__":
