@@ -144,3 +144,40 @@ def test_shifting_keeps_particles_inside_the_walls_and_off_each_other():
     d = np.hypot(*(x[:, None, :] - x[None, :, :]).transpose(2, 0, 1))
     np.fill_diagonal(d, np.inf)
     assert d.min() > 0.5 * solver.setup.dp  # no two particles piled up
+
+
+def test_wall_tension_follows_young_per_side():
+    from taichi_flow.sph.solver import wall_contact_tension
+
+    case = load_case(CASES / "contact-angle-sph.yaml", ["sph.resolution=30",
+                                                         "boundaries.top.contact_angle=120"])
+    solver = _solver("contact-angle-sph.yaml", ["sph.resolution=30",
+                                                "boundaries.top.contact_angle=120"])
+    layout = solver.layout
+    sigma_wall = wall_contact_tension(case, layout, 1.88)
+    bottom = (layout.kind != 0) & (layout.wall_normal[:, 1] == -1)
+    top = (layout.kind != 0) & (layout.wall_normal[:, 1] == 1)
+    np.testing.assert_allclose(sigma_wall[bottom], 1.88 * np.cos(np.radians(60.0)))
+    np.testing.assert_allclose(sigma_wall[top], 1.88 * np.cos(np.radians(120.0)))
+    assert (sigma_wall[layout.kind == 0] == 0).all() and solver.has_wetting
+    solver.step(1)
+    st = solver.state
+    kind, tension = st.numpy("kind"), st.numpy("tension")
+    x = st.numpy("x")
+    wall_pi = np.abs(tension[kind != 0]).reshape(-1, 4).max(axis=1)
+    # the bottom wall carries Π under the droplet's second fluid only (x outside [0.335, 0.665])
+    xw = x[kind != 0][:, 0]
+    yw = x[kind != 0][:, 1]
+    under_drop = (yw < 0) & (xw > 0.335 + solver.setup.support) & \
+        (xw < 0.665 - solver.setup.support)
+    assert (wall_pi[under_drop] == 0).all()
+    assert (wall_pi[(yw < 0) & (xw < 0.2)] > 0).any()
+
+
+@pytest.mark.parametrize("angle, lower, upper", [
+    (60.0, 40.0, 80.0), pytest.param(120.0, 100.0, 140.0, marks=pytest.mark.validation)])
+def test_droplet_spreads_or_beads_towards_the_contact_angle(tmp_path, angle, lower, upper):
+    case = load_case(CASES / "contact-angle-sph.yaml", QUICK + [
+        "sph.resolution=40", "time.t_end=1.0", f"boundaries.bottom.contact_angle={angle}"])
+    m = run(case, tmp_path, progress=False).summary["metrics"]
+    assert lower < m["contact_angle_deg"] < upper, m  # from the 90° start towards θ
