@@ -77,12 +77,12 @@ def contact_angle_from_droplet(snapshot: dict, wall: str, domain_size) -> dict:
     A circle (Kåsa least squares) is fitted to the interface points more than three spacings
     from the wall; with d the signed distance of its centre from the wall line (positive into the
     fluid), cos θ = −d / R (θ = 90° for a centre on the wall). Particle snapshots are read
-    through their phase on a grid of one particle spacing (analysis.particles.phase_grid).
+    through their phase on a grid of one particle spacing (analysis.particles.particle_grid).
     """
     if snapshot["kind"] == "particles":
-        from .particles import phase_grid
+        from .particles import particle_grid
 
-        snapshot = phase_grid(snapshot, domain_size)
+        snapshot = particle_grid(snapshot, domain_size)
     pts = interface_points(snapshot)
     lx, ly = domain_size
     h = snapshot["spacing"][0]

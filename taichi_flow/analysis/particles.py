@@ -33,32 +33,47 @@ def shepard_sample(snapshot: dict, points, field: str) -> np.ndarray:
     return out
 
 
-def phase_grid(snapshot: dict, domain_size) -> dict:
-    """A grid snapshot of the fluid particles' phase (1 = fluid, 0 = second fluid) on cells of
-    one particle spacing over the domain: each particle counts in its cell, then a 3 × 3
-    binomial smoothing ([1, 2, 1] ⊗ [1, 2, 1], periodic wrap ignored) fills the cells a
-    particle left; cells with no particle in reach are NaN. Lets the grid analyses (interface
-    points, contact angle) read SPH runs."""
+def particle_grid(snapshot: dict, domain_size) -> dict:
+    """A grid snapshot of the fluid particles' phase (1 = fluid, 0 = second fluid), velocity and
+    pressure on cells of one particle spacing over the domain: each particle counts in its cell,
+    then a 3 × 3 binomial smoothing ([1, 2, 1] ⊗ [1, 2, 1], wrapped across periodic sides)
+    fills the cells a particle left; a cell with no particle in reach gets the mean of the
+    field. Lets the grid analyses (interface points, contact angle, slug statistics) read SPH
+    runs."""
     f = snapshot["fields"]
     fluid = np.asarray(f["kind"]) == 0
     x = np.asarray(snapshot["positions"], dtype=np.float64)[fluid]
-    phase = np.asarray(f["phase"], dtype=np.float64)[fluid]
     dp = float(snapshot["spacing"])
     nx, ny = (max(1, int(round(length / dp))) for length in domain_size)
+    periodic = snapshot.get("periodic", (False, False))
     ix = np.clip((x[:, 0] / dp).astype(int), 0, nx - 1)
     iy = np.clip((x[:, 1] / dp).astype(int), 0, ny - 1)
-    count = np.zeros((nx + 2, ny + 2))
-    total = np.zeros((nx + 2, ny + 2))
-    np.add.at(count, (ix + 1, iy + 1), 1.0)
-    np.add.at(total, (ix + 1, iy + 1), phase)
+    u = np.asarray(f["u"], dtype=np.float64)[fluid]
+    sources = {"phase": np.asarray(f["phase"], dtype=np.float64)[fluid],
+               "ux": u[:, 0], "uy": u[:, 1], "p": np.asarray(f["p"], dtype=np.float64)[fluid]}
     weights = np.outer([1.0, 2.0, 1.0], [1.0, 2.0, 1.0])
-    c_s = np.zeros((nx, ny))
-    t_s = np.zeros((nx, ny))
-    for a in range(3):
-        for b in range(3):
-            c_s += weights[a, b] * count[a:a + nx, b:b + ny]
-            t_s += weights[a, b] * total[a:a + nx, b:b + ny]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        values = np.where(c_s > 0, t_s / c_s, np.nan)
+
+    def smoothed(values):
+        binned = np.zeros((nx, ny))
+        np.add.at(binned, (ix, iy), values)
+        padded = np.pad(binned, 1, mode="constant")
+        if periodic[0]:
+            padded[0, 1:-1], padded[-1, 1:-1] = binned[-1], binned[0]
+        if periodic[1]:
+            padded[1:-1, 0], padded[1:-1, -1] = binned[:, -1], binned[:, 0]
+        out = np.zeros((nx, ny))
+        for a in range(3):
+            for b in range(3):
+                out += weights[a, b] * padded[a:a + nx, b:b + ny]
+        return out
+
+    count = smoothed(np.ones(len(x)))
+    grid = {}
+    for name, values in sources.items():
+        with np.errstate(invalid="ignore", divide="ignore"):
+            field = np.where(count > 0, smoothed(values) / count, np.nan)
+        grid[name] = np.where(np.isnan(field), np.nanmean(field), field)
     return {"kind": "grid", "time": snapshot["time"], "origin": (0.5 * dp, 0.5 * dp),
-            "spacing": (dp, dp), "fields": {"phase": values}}
+            "spacing": (dp, dp), "reference_pressure": snapshot.get("background_pressure", 0.0),
+            "fields": {"phase": grid["phase"], "p": grid["p"],
+                       "u": np.stack([grid["ux"], grid["uy"]], axis=-1)}}

@@ -1,7 +1,8 @@
 """Slug-flow statistics of a pipe run (thesis §4.4; spec seed-cases §7–§8).
 
 Works on grid snapshots with the ``phase`` field (volume fraction of the case's ``fluid``, the
-liquid) and on the time series the run collects; knows nothing about the method.
+liquid) and on the time series the run collects; knows nothing about the method (particle
+snapshots are read through analysis.particles.particle_grid).
 
 * holdup H(x) = cross-section mean of the liquid fraction, per column;
 * light-phase regions: connected components of phase < ½ (4-connected, wrapped on periodic x);
@@ -72,8 +73,16 @@ class SlugMonitor:
         self.holdup_xt: list[np.ndarray] = []
         self.rows: list[dict] = []
 
+    def _grid(self, snapshot: dict) -> dict:
+        if snapshot["kind"] == "particles":
+            from .particles import particle_grid
+
+            return particle_grid(snapshot, (self.length, self.diameter))
+        return snapshot
+
     def sample(self, snapshot: dict) -> None:
         """Record the holdup along the pipe (time series, periodogram, space–time diagram)."""
+        snapshot = self._grid(snapshot)
         holdup = np.asarray(snapshot["fields"]["phase"], dtype=np.float64).mean(axis=1)
         if self.times and snapshot["time"] <= self.times[-1]:
             return
@@ -86,6 +95,7 @@ class SlugMonitor:
 
     def row(self, snapshot: dict) -> dict:
         """Statistics of one output snapshot (kept for the run's metrics)."""
+        snapshot = self._grid(snapshot)
         f = snapshot["fields"]
         liquid = np.asarray(f["phase"], dtype=np.float64)
         ux = np.asarray(f["u"], dtype=np.float64)[..., 0]

@@ -378,8 +378,8 @@ class Case(Strict):
             if bc.type == "open" or (bc.type == "wall" and bc.velocity is not None):
                 raise ValueError(f"boundaries.{side}: multiphase SPH supports fixed walls and "
                                  "periodic sides")
-        if self.analysis.slugs or self.analysis.capillary_rise or self.analysis.inlet_outlet:
-            raise ValueError("analysis: slugs/capillary_rise/inlet_outlet are not available for "
+        if self.analysis.capillary_rise or self.analysis.inlet_outlet:
+            raise ValueError("analysis: capillary_rise/inlet_outlet are not available for "
                              "multiphase SPH yet")
         if self.analysis.ghia is not None or self.analysis.poiseuille or \
                 self.analysis.hydrostatic or self.analysis.dam_break is not None:

@@ -69,6 +69,7 @@ class SPHSolver:
         real = backend.real()
         b = case.boundaries
         periodic = (b.left.type == "periodic", b.bottom.type == "periodic")
+        self.periodic = periodic
         lengths = tuple(case.domain.size)
         self.continuity = s.density == "continuity"
         gravity = tuple(float(g) for g in case.body_force)
@@ -354,7 +355,8 @@ class SPHSolver:
                 "fields": {"u": d["u"], "rho": d["rho"], "p": d["p"], "kind": d["kind"],
                            "id": d["pid"], "neighbours": d["neighbours"],
                            **({"phase": 1.0 - d["phase"]} if self.two_phase else {})},
-                **({"spacing": self.setup.dp} if self.two_phase else {})}
+                **({"spacing": self.setup.dp, "periodic": self.periodic} if self.two_phase
+                   else {})}
 
     def diagnostics(self) -> dict:
         d = self._host()
