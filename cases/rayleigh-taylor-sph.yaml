@@ -23,6 +23,10 @@ boundaries:
   top: {type: wall}
 time: {t_end: 2.2575}                  # 5 t_g
 reference: {velocity: 3.132, length: 1.0}   # sqrt(g L)
-sph: {resolution: 142, h_over_dp: 1.5, background_pressure: 1.0}   # 10 082 particles; thesis 40 000 (284)
+# Numerics measured at 100 particles across y, spike tip at t = 1 s (LBM at 142: ~0.30 m):
+#   h/Δp 1.5, p0 = B (thesis): 0.790 (stalls) · h/Δp 2, p0 = B: 0.551 · h/Δp 1.5, p0 = 0.2 B:
+#   0.456 · h/Δp 2, p0 = 0.2 B: 0.399 · h/Δp 2, p0 = 0.05 B: 0.345. A large background pressure
+#   locks the particles at the interface and damps the instability; hence these values.
+sph: {resolution: 142, h_over_dp: 2.0, background_pressure: 0.05}   # 10 082 particles; thesis 40 000
 output: {interval: 0.090302, frame_quantity: phase, streamlines: false}   # t_g / 5
 analysis: {rayleigh_taylor: true}
