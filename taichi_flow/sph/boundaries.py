@@ -5,7 +5,10 @@ A wall particle g takes from the fluid in its support the zeroth-order Shepard a
 (thesis form), or the Adami 2012 pressure p_g = (Σ_f p_f W_gf + g·Σ_f ρ_f x_gf W_gf) / Σ_f W_gf
 with Θ_g from the inverse EOS. Its velocity in the viscous term is 2u_w − ⟨u⟩ (no slip, moving
 wall: eq. 2.5.1-2.5.3, 2.5.8-2.5.10) or ⟨u⟩ with the normal part reversed (free slip, 2.5.4-2.5.7).
-Without fluid in its support a wall particle keeps p0, Θ_lattice and u_w.
+Without fluid in its support a wall particle keeps p0, Θ_lattice and u_w. With two fluids and
+surface tension it also takes the Shepard mean of the fluid's second-fluid fraction (its colour,
+the SPH counterpart of LBM's ψ extrapolation into walls, thesis eq. 3.12.27), so that the colour
+normals of fluid particles at a wall see the interface continued into it (sph/surface_tension.py).
 """
 
 import taichi as ti
@@ -17,6 +20,8 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
     """The wall-particle update; ``acceleration()`` is the body force (Adami pressure)."""
     u, p, theta, vol, rho, kind = state.u, state.p, state.theta, state.vol, state.rho, state.kind
     wall_u, wall_n = state.wall_u, state.wall_n
+    phase, wall_colour = state.phase, state.wall_colour
+    colour = wall_colour is not None
     p0, theta0, mass = setup.p0, setup.theta_lattice, setup.mass
 
     @ti.func
@@ -32,10 +37,12 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
             if ti.static(adami):
                 acc[5] += p[j] * w
                 acc[6] += rho[j] * acceleration().dot(xij) * w
+            if ti.static(colour):
+                acc[7] += ti.cast(phase[j], real) * vw
 
     @ti.func
     def update(i):
-        acc = ti.Vector([0.0] * 7, dt=real)
+        acc = ti.Vector([0.0] * 8, dt=real)
         grid.for_each_neighbour(i, pair, acc)
         ug = wall_u[i]
         pg, thg = ti.cast(p0, real), ti.cast(theta0, real)
@@ -52,6 +59,8 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
             else:
                 pg = acc[1] / acc[0]
                 thg = acc[4] / acc[0]
+        if ti.static(colour):
+            wall_colour[i] = ti.select(acc[0] > 0, acc[7] / ti.max(acc[0], 1e-30), 0.0)
         p[i] = pg
         theta[i] = thg
         vol[i] = 1.0 / thg

@@ -35,6 +35,8 @@ class ParticleState:
         # colour normal and capillary tensor Π, recomputed every step (not reordered)
         self.normal = ti.Vector.field(2, real, capacity) if tension else None
         self.tension = ti.Matrix.field(2, 2, real, capacity) if tension else None
+        # wall particles: Shepard mean of the fluid neighbours' second-fluid fraction (colour)
+        self.wall_colour = ti.field(real, capacity) if tension else None
         self.shift = ti.Vector.field(2, real, capacity) if shifting else None  # δr, per step
         self._scratch = {"vector": ti.Vector.field(2, real, capacity),
                          "scalar": ti.field(real, capacity), "int": ti.field(ti.i32, capacity)}

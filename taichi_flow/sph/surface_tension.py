@@ -2,8 +2,9 @@
 
 For a fluid particle a of phase α next to phase β, the colour normal (HA gradient form, eq. 2.7.15)
   n_a = Θ_a Σ_{b ∈ β} ∇_a W_ab / Θ_b²
-points from α into β and vanishes farther than κh from β; with δ_a = |n_a| and ñ = n/|n| the
-trace-free capillary pressure tensor is
+points from α into β and vanishes farther than κh from β (wall particles count with the share of
+β in their extrapolated colour, sph/boundaries.py, so a wall does not bend the normals); with
+δ_a = |n_a| and ñ = n/|n| the trace-free capillary pressure tensor is
   Π_a = −σ (I/D − ñ ⊗ ñ) δ_a        (D = 2),
 and the momentum equation adds −(1/m_a) Σ_b (Π_a/Θ_a² + Π_b/Θ_b²) ∇_a W_ab (sph/momentum.py):
 F = −∇·Π, momentum-conserving, no curvature needed.
@@ -24,7 +25,7 @@ from ..geometry import FLUID
 def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
     """``update(i)``: colour normal and Π of particle i into state.normal / state.tension."""
     kind, phase, vol, theta = state.kind, state.phase, state.vol, state.theta
-    normal, tension = state.normal, state.tension
+    normal, tension, wall_colour = state.normal, state.tension, state.wall_colour
     wall_sigma = state.wall_sigma if wetting else None
 
     @ti.func
@@ -47,12 +48,17 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
             if other:
                 acc[0] += w * xij[0]
                 acc[1] += w * xij[1]
-        elif ti.static(wetting):  # second-fluid particle next to a wall: towards s
-            if kind[i] == FLUID and phase[i] == 1:
-                acc[2] += w * xij[0]
-                acc[3] += w * xij[1]
-                acc[4] += wall_sigma[j] * w * r  # σ^{sn} weighted by |∇W/Θ²|
-                acc[5] += w * r
+        else:
+            if kind[i] == FLUID:  # the interface continued into the wall by its colour
+                share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
+                acc[0] += share * w * xij[0]
+                acc[1] += share * w * xij[1]
+            if ti.static(wetting):  # second-fluid particle next to a wall: towards s
+                if kind[i] == FLUID and phase[i] == 1:
+                    acc[2] += w * xij[0]
+                    acc[3] += w * xij[1]
+                    acc[4] += wall_sigma[j] * w * r  # σ^{sn} weighted by |∇W/Θ²|
+                    acc[5] += w * r
 
     @ti.func
     def update(i):
