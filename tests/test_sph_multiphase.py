@@ -84,9 +84,9 @@ def test_static_bubble_pressure_jump_short_run(tmp_path):
 
 
 def test_multiphase_sph_rejects_what_it_does_not_have():
-    with pytest.raises(CaseError, match="contact_angle: multiphase SPH has no wall wetting"):
+    with pytest.raises(CaseError, match="multiphase SPH supports fixed walls"):
         load_case(CASES / "layered-poiseuille-sph.yaml", [
-            "boundaries.bottom={type: wall, contact_angle: 60}"])
+            "boundaries.top={type: wall, velocity: [0.1, 0.0]}"])
     with pytest.raises(CaseError, match="sph.density: multiphase SPH uses the number-density"):
         load_case(CASES / "static-bubble-5-2-sph.yaml", ["sph.density=continuity"])
 
