@@ -9,12 +9,14 @@ points from α into β and vanishes farther than κh from β (wall particles cou
 and the momentum equation adds −(1/m_a) Σ_b (Π_a/Θ_a² + Π_b/Θ_b²) ∇_a W_ab (sph/momentum.py):
 F = −∇·Π, momentum-conserving, no curvature needed.
 
-Wetting (three-phase form, spec §4 items 8–9): the wall is a phase s; with θ measured through
-``fluid`` (w) and σ^{sw} = 0, Young's cos θ = (σ^{sn} − σ^{sw})/σ^{nw} gives σ^{sn} = σ cos θ per
-wall particle (``wall_sigma``, from its wall's contact angle). A second-fluid particle adds
-Π^{ns} from its normal towards the wall particles, and a wall particle carries
-Π_g = Π^{sn}_g from its normal towards the second fluid; fluid–wall pairs carry none
-(σ^{sw} = 0). Without a contact angle (θ = 90°) walls carry Π = 0.
+Wetting (three-phase form, spec §4 items 8–9): the wall is a phase s. With θ measured through
+``fluid`` (w), Young's cos θ = (σ^{sn} − σ^{sw})/σ^{nw}; of the two wall tensions only the
+difference matters, and this takes the non-negative pair σ^{sn} = max(σ cos θ, 0),
+σ^{sw} = max(−σ cos θ, 0) (``wall_sigma`` = σ cos θ per wall particle, from its wall's angle)
+rather than σ^{sw} = 0 with a negative σ^{sn} for θ > 90° (measured at 50²: 120° → 106.5°,
+150° → 131.0° with the negative form). A fluid particle next to a wall adds Π^{αs} from its
+normal towards the wall particles; a wall particle carries Π^{sn} + Π^{sw} from its normals
+towards each fluid. Without a contact angle (θ = 90°) walls carry Π = 0.
 """
 
 import taichi as ti
@@ -42,23 +44,26 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
     def pair(i, j, xij, r, acc: ti.template()):
         w = vol[j] * vol[j] * F(r)  # ∇_a W_ab / Θ_b² = F(r) x_ab / Θ_b²
         if kind[j] == FLUID:
-            other = phase[j] != phase[i]
-            if ti.static(wetting):  # a wall particle i looks at the second fluid only
-                other = ti.select(kind[i] == FLUID, phase[j] != phase[i], phase[j] == 1)
-            if other:
-                acc[0] += w * xij[0]
-                acc[1] += w * xij[1]
-        else:
-            if kind[i] == FLUID:  # the interface continued into the wall by its colour
-                share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
-                acc[0] += share * w * xij[0]
-                acc[1] += share * w * xij[1]
-            if ti.static(wetting):  # second-fluid particle next to a wall: towards s
-                if kind[i] == FLUID and phase[i] == 1:
-                    acc[2] += w * xij[0]
-                    acc[3] += w * xij[1]
-                    acc[4] += wall_sigma[j] * w * r  # σ^{sn} weighted by |∇W/Θ²|
-                    acc[5] += w * r
+            if kind[i] == FLUID:
+                if phase[j] != phase[i]:
+                    acc[0] += w * xij[0]
+                    acc[1] += w * xij[1]
+            elif ti.static(wetting):  # wall particle i: towards the second fluid / the fluid
+                k = ti.select(phase[j] == 1, 0, 2)
+                acc[k] += w * xij[0]
+                acc[k + 1] += w * xij[1]
+        elif kind[i] == FLUID:
+            # the interface continued into the wall by its colour
+            share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
+            acc[0] += share * w * xij[0]
+            acc[1] += share * w * xij[1]
+            if ti.static(wetting):  # towards s, with σ^{αs} of the wall neighbours
+                s_j = wall_sigma[j]
+                coefficient = ti.select(phase[i] == 1, ti.max(s_j, 0.0), ti.max(-s_j, 0.0))
+                acc[2] += w * xij[0]
+                acc[3] += w * xij[1]
+                acc[4] += coefficient * w * r  # weighted by |∇W/Θ²|
+                acc[5] += w * r
 
     @ti.func
     def update(i):
@@ -68,14 +73,15 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
         if kind[i] == FLUID or ti.static(wetting):
             grid.for_each_neighbour(i, pair, acc)
             n = theta[i] * ti.Vector([acc[0], acc[1]])
-            coefficient = ti.cast(sigma, real)
-            if ti.static(wetting):
-                if kind[i] != FLUID:
-                    coefficient = wall_sigma[i]
-            pi = tensor(n, coefficient)
-            if ti.static(wetting):
-                if acc[5] != 0:
-                    pi += tensor(theta[i] * ti.Vector([acc[2], acc[3]]), acc[4] / acc[5])
+            second = theta[i] * ti.Vector([acc[2], acc[3]])
+            if kind[i] == FLUID:
+                pi = tensor(n, sigma)
+                if ti.static(wetting):
+                    if acc[5] != 0:
+                        pi += tensor(second, acc[4] / acc[5])
+            elif ti.static(wetting):  # Π^{sn} + Π^{sw} of a wall particle
+                s_i = wall_sigma[i]
+                pi = tensor(n, ti.max(s_i, 0.0)) + tensor(second, ti.max(-s_i, 0.0))
         normal[i] = n
         tension[i] = pi
 
