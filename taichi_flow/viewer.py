@@ -174,7 +174,12 @@ class Viewer:
         if self.show_window:
             self._keys()
         if not self.paused:
-            self._advance(self.steps_per_frame)
+            left = self.solver.total_steps - self.solver.steps
+            # stop once at the case's t_end; resuming (space) runs on past it
+            n = self.steps_per_frame if left <= 0 else min(self.steps_per_frame, left)
+            self._advance(n)
+            if self.solver.steps == self.solver.total_steps:
+                self.paused, self.status = True, "t_end reached (space runs on)"
         canvas = self.window.get_canvas()
         self.renderers[self.quantity].draw(canvas, self.current)
         self._panel()

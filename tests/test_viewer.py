@@ -178,3 +178,17 @@ def test_run_with_ggui_renderer_and_fallback(tmp_path, monkeypatch, capsys):
     run(case, tmp_path / "mpl", progress=False)
     assert "frames are drawn by matplotlib" in capsys.readouterr().err
     assert Image.open(tmp_path / "mpl" / "frames" / "frame_00000.png").size != (960, 820)
+
+
+def test_view_pauses_once_at_t_end(tmp_path):
+    viewer = _viewer(tmp_path, "cavity-re100-lbm", CAVITY + ["time.t_end=0.05"],
+                     steps_per_frame=200)
+    total = viewer.solver.total_steps
+    assert total < 200
+    viewer.frame()
+    assert viewer.solver.steps == total and viewer.paused
+    assert viewer.status.startswith("t_end reached")
+    viewer.toggle_pause()
+    viewer.frame()  # runs on past t_end when resumed
+    assert viewer.solver.steps == total + 200
+    viewer.run(max_frames=2)
