@@ -66,6 +66,20 @@ def case_for(scene: str, gamma: float, mu_ratio: float, tau_light: float, n: int
         "reference": {"velocity": u_max, "length": float(n)}})
 
 
+def stability_panel(ax, cells, title: str) -> None:
+    """Green/red map of (density ratio, μ ratio, result) cells (refused = amber)."""
+    grid = np.zeros((len(VISCOSITY), len(DENSITY)))
+    for gamma, mu, status in cells:
+        grid[VISCOSITY.index(mu), DENSITY.index(gamma)] = \
+            {"stable": 1.0, "unstable": 0.0}.get(status, 0.5)
+    ax.imshow(grid, cmap="RdYlGn", vmin=0, vmax=1, origin="lower")
+    ax.set_xticks(range(len(DENSITY)), [str(d) for d in DENSITY])
+    ax.set_yticks(range(len(VISCOSITY)), [str(v) for v in VISCOSITY])
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel("density ratio", fontsize=8)
+    ax.set_ylabel("μ ratio", fontsize=8)
+
+
 def run_cell(scene, gamma, mu_ratio, tau_light, n, steps):
     try:
         case = case_for(scene, gamma, mu_ratio, tau_light, n)
@@ -116,18 +130,9 @@ def main() -> None:
     FigureCanvasAgg(fig)
     for k, scene in enumerate(("bubble", "layered")):
         for j, tau in enumerate(TAU_MIN):
-            ax = fig.add_subplot(2, 3, 3 * k + j + 1)
-            grid = np.zeros((len(VISCOSITY), len(DENSITY)))
-            for r in rows:
-                if r[0] == scene and r[3] == tau:
-                    grid[VISCOSITY.index(r[2]), DENSITY.index(r[1])] = \
-                        {"stable": 1.0, "unstable": 0.0}.get(r[4], 0.5)
-            ax.imshow(grid, cmap="RdYlGn", vmin=0, vmax=1, origin="lower")
-            ax.set_xticks(range(len(DENSITY)), [str(d) for d in DENSITY])
-            ax.set_yticks(range(len(VISCOSITY)), [str(v) for v in VISCOSITY])
-            ax.set_title(f"{scene}, τ_min = {tau}", fontsize=9)
-            ax.set_xlabel("density ratio", fontsize=8)
-            ax.set_ylabel("μ ratio", fontsize=8)
+            cells = [(r[1], r[2], r[4]) for r in rows if r[0] == scene and r[3] == tau]
+            stability_panel(fig.add_subplot(2, 3, 3 * k + j + 1), cells,
+                            f"{scene}, τ_min = {tau}")
     fig.savefig(RESULTS / "stability-lbm.png", dpi=100)
 
 

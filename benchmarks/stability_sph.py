@@ -19,9 +19,9 @@ import platform
 import time
 from pathlib import Path
 
-import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from stability_lbm import DENSITY, VISCOSITY, stability_panel
 
 from taichi_flow import backend
 from taichi_flow.config import case_from_dict
@@ -29,8 +29,6 @@ from taichi_flow.sph.solver import SPHSolver
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
-DENSITY = (1, 10, 100, 1000)
-VISCOSITY = (1, 10, 100)
 MU_LIGHT = 0.02  # Pa s
 
 
@@ -121,18 +119,8 @@ def main() -> None:
     fig = Figure(figsize=(8, 3.2), layout="constrained")
     FigureCanvasAgg(fig)
     for k, scene in enumerate(("bubble", "layered")):
-        ax = fig.add_subplot(1, 2, k + 1)
-        grid = np.zeros((len(VISCOSITY), len(DENSITY)))
-        for r in rows:
-            if r[0] == scene:
-                grid[VISCOSITY.index(r[2]), DENSITY.index(r[1])] = \
-                    {"stable": 1.0, "unstable": 0.0}.get(r[3], 0.5)
-        ax.imshow(grid, cmap="RdYlGn", vmin=0, vmax=1, origin="lower")
-        ax.set_xticks(range(len(DENSITY)), [str(d) for d in DENSITY])
-        ax.set_yticks(range(len(VISCOSITY)), [str(v) for v in VISCOSITY])
-        ax.set_title(f"SPH {scene}", fontsize=9)
-        ax.set_xlabel("density ratio", fontsize=8)
-        ax.set_ylabel("μ ratio", fontsize=8)
+        stability_panel(fig.add_subplot(1, 2, k + 1),
+                        [(r[1], r[2], r[3]) for r in rows if r[0] == scene], f"SPH {scene}")
     fig.savefig(RESULTS / f"stability-sph{suffix}.png", dpi=100)
 
 

@@ -250,13 +250,18 @@ def _steady_change(case, previous: dict | None, current: dict) -> float:
     return float(np.sqrt(np.sum(du**2)) / norm) if norm > 0 else math.inf
 
 
+def frame_limits(case, quantity: str) -> tuple[float, float] | None:
+    """The fixed colour scale of a quantity: |u| on [0, 1.05 U_ref]; others from the data."""
+    return (0.0, 1.05 * case.reference.velocity) if quantity == "speed" else None
+
+
 def make_frame_writer(case, directory: Path, quantity: str | None = None):
     """The frame writer ``output.renderer`` names; GGUI falls back to matplotlib (one warning)
     where no Vulkan driver is usable."""
     from .output.frames import FrameWriter
 
     quantity = quantity or case.output.frame_quantity
-    limits = (0.0, 1.05 * case.reference.velocity) if quantity == "speed" else None
+    limits = frame_limits(case, quantity)
     if case.output.renderer == "ggui":
         from .output.ggui import GGUIRenderer, ggui_available
 

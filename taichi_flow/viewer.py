@@ -23,7 +23,13 @@ from . import backend
 from .config.loading import case_to_yaml
 from .controls import ControlLog
 from .output.ggui import GGUIRenderer, save_window
-from .simulation import SERIES_COLUMNS, InstabilityError, make_solver, prepare_directory
+from .simulation import (
+    SERIES_COLUMNS,
+    InstabilityError,
+    frame_limits,
+    make_solver,
+    prepare_directory,
+)
 
 FIELDS = ("phase", "speed", "pressure", "density", "vorticity")
 PANEL_PX = 330  # width of the control panel at the window's right
@@ -54,10 +60,9 @@ class Viewer:
         if self.quantity not in self.fields:
             raise ValueError(f"field {self.quantity!r} is not shown for this case; "
                              f"allowed: {', '.join(self.fields)}")
-        speed_limits = (0.0, 1.05 * case.reference.velocity)
-        self.renderers = {q: GGUIRenderer(q, title=case.name,
-                                          limits=speed_limits if q == "speed" else None)
-                          for q in self.fields}
+        buffers: dict = {}  # one image field and vertex buffers for every field's renderer
+        self.renderers = {q: GGUIRenderer(q, title=case.name, limits=frame_limits(case, q),
+                                          buffers=buffers) for q in self.fields}
         snapshot = s.snapshot()
         for r in self.renderers.values():
             r.prepare(snapshot, panel_px=PANEL_PX)

@@ -113,7 +113,9 @@ class GGUIRenderer:
     """Draws snapshots on a GGUI canvas; ``write`` saves offscreen frames like FrameWriter."""
 
     def __init__(self, quantity: str = "speed", limits=None, title: str = "",
-                 directory: Path | str | None = None):
+                 directory: Path | str | None = None, buffers: dict | None = None):
+        """``buffers``: a dict shared by renderers of one window (the image field and vertex
+        buffers are then allocated once, not once per renderer)."""
         self.scale = ColourScale(quantity, limits)
         self.quantity = quantity
         self.title = title
@@ -123,7 +125,7 @@ class GGUIRenderer:
         self.layout: FrameLayout | None = None
         self.window = None
         self.frames: list[Path] = []
-        self._fields: dict = {}
+        self._fields: dict = {} if buffers is None else buffers
 
     # -- geometry and GGUI buffers -----------------------------------------------------------
     def prepare(self, snapshot: dict, panel_px: int = 0) -> FrameLayout:

@@ -90,7 +90,8 @@ class SPHSolver:
         has_wetting = has_tension and bool(np.any(self.wall_sigma != 0.0))
         self.state = st = ParticleState(n, real, correction=s.kernel_correction,
                                         continuity=self.continuity, tension=has_tension,
-                                        shifting=s.shifting, wetting=has_wetting)
+                                        shifting=s.shifting, wetting=has_wetting,
+                                        wall_colour=has_tension and self.n_wall > 0)
         self.has_wetting = has_wetting
 
         lo, hi = [], []

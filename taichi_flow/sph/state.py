@@ -20,7 +20,8 @@ INT_FIELDS = ("kind", "pid", "neighbours", "phase")  # phase: 0 fluid, 1 second 
 
 class ParticleState:
     def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False,
-                 tension: bool = False, shifting: bool = False, wetting: bool = False):
+                 tension: bool = False, shifting: bool = False, wetting: bool = False,
+                 wall_colour: bool = False):
         self.capacity = capacity
         self.n = 0
         self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ()) + \
@@ -36,7 +37,7 @@ class ParticleState:
         self.normal = ti.Vector.field(2, real, capacity) if tension else None
         self.tension = ti.Matrix.field(2, 2, real, capacity) if tension else None
         # wall particles: Shepard mean of the fluid neighbours' second-fluid fraction (colour)
-        self.wall_colour = ti.field(real, capacity) if tension else None
+        self.wall_colour = ti.field(real, capacity) if wall_colour else None
         self.shift = ti.Vector.field(2, real, capacity) if shifting else None  # δr, per step
         self._scratch = {"vector": ti.Vector.field(2, real, capacity),
                          "scalar": ti.field(real, capacity), "int": ti.field(ti.i32, capacity)}

@@ -28,6 +28,7 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
     """``update(i)``: colour normal and Π of particle i into state.normal / state.tension."""
     kind, phase, vol, theta = state.kind, state.phase, state.vol, state.theta
     normal, tension, wall_colour = state.normal, state.tension, state.wall_colour
+    walls = wall_colour is not None  # allocated only when the scene has wall particles
     wall_sigma = state.wall_sigma if wetting else None
 
     @ti.func
@@ -53,10 +54,10 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
                 acc[k] += w * xij[0]
                 acc[k + 1] += w * xij[1]
         elif kind[i] == FLUID:
-            # the interface continued into the wall by its colour
-            share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
-            acc[0] += share * w * xij[0]
-            acc[1] += share * w * xij[1]
+            if ti.static(walls):  # the interface continued into the wall by its colour
+                share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
+                acc[0] += share * w * xij[0]
+                acc[1] += share * w * xij[1]
             if ti.static(wetting):  # towards s, with σ^{αs} of the wall neighbours
                 s_j = wall_sigma[j]
                 coefficient = ti.select(phase[i] == 1, ti.max(s_j, 0.0), ti.max(-s_j, 0.0))
