@@ -24,7 +24,7 @@ from .analysis.bubbles import (
     tip_heights,
 )
 from .analysis.metrics import ghia_errors, ghia_profiles, relative_l2
-from .analysis.particles import shepard_sample
+from .analysis.particles import buffer_check_errors, shepard_sample
 from .analysis.references import layered_poiseuille_velocity, martin_moyce, poiseuille_velocity
 from .analysis.slugs import SlugMonitor
 from .config.loading import case_to_yaml
@@ -104,7 +104,8 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
     if case.analysis.capillary_rise is not None:
         metrics.update(capillary_rise_errors(snapshot, case))
     if case.analysis.inlet_outlet:
-        metrics.update(inlet_outlet_errors(snapshot, case.boundaries))
+        metrics.update(buffer_check_errors(history) if snapshot["kind"] == "particles"
+                       else inlet_outlet_errors(snapshot, case.boundaries))
     if case.analysis.rayleigh_taylor:
         metrics["tip_positions"] = [[h["time"], h["bubble_tip"], h["spike_tip"]]
                                     for h in history]
@@ -314,7 +315,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         (SLUG_COLUMNS if case.analysis.slugs else []) + \
         (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else []) + \
         (["capillary_height_gap", "capillary_height_outer"] if case.analysis.capillary_rise
-         else []) + [f"control_{name}" for name in solver.controls]
+         else []) + list(getattr(solver, "series_columns", [])) + \
+        [f"control_{name}" for name in solver.controls]
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
         else None
     sample_every = to_steps(slugs.sample_interval) if slugs is not None else None

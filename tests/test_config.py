@@ -104,7 +104,8 @@ SPH_BAD = {
     "fluid region outside": (["fluid_region=[[0.0, 0.0], [2.0, 0.5]]"], "fluid_region"),
     "slip wall moving": (["boundaries.top.slip=true"], "free-slip wall cannot move"),
     "velocity inlet in sph": (["boundaries.left.type=velocity",
-                               "boundaries.left.velocity=[1.0, 0.0]"], "SPH supports"),
+                               "boundaries.left.velocity=[1.0, 0.0]"],
+                              "SPH inlet/outlet buffers need"),
     "second fluid, moving lid, sph": ([f"second_fluid={{{_BUBBLE}}}"],
                                       "multiphase SPH supports fixed walls"),
 }

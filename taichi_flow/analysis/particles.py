@@ -77,3 +77,47 @@ def particle_grid(snapshot: dict, domain_size) -> dict:
             "spacing": (dp, dp), "reference_pressure": snapshot.get("background_pressure", 0.0),
             "fields": {"phase": grid["phase"], "p": grid["p"],
                        "u": np.stack([grid["ux"], grid["uy"]], axis=-1)}}
+
+
+def buffer_check_errors(history: list[dict], settle_fraction: float = 0.2) -> dict:
+    """The thesis §4.2 inlet/outlet check from an SPH run's diagnostics rows (one per output).
+
+    Each row holds the mean u_x per phase of the fluid within κh of the inlet over its
+    prescribed value and the mean p within κh of the outlet over p^p (SPHSolver diagnostics).
+    Over the outputs after the first ``settle_fraction`` of the run (the start from rest):
+    largest and mean relative errors, the particle-count range over its mean, and the share of
+    the inflowing fluid mass that did not leave (0 in a stationary state). Same metric names as
+    the grid version (analysis.bubbles.inlet_outlet_errors).
+    """
+    rows = [r for r in history if "outlet_p_ratio" in r]
+    if not rows:
+        return {}
+    t_end = rows[-1]["time"]
+    tail = [r for r in rows if r["time"] >= settle_fraction * t_end] or rows[-1:]
+    out = {}
+    inlet = {}
+    for name in ("fluid", "second_fluid"):
+        ratios = np.array([r.get(f"inlet_u_ratio_{name}", np.nan) for r in tail], float)
+        if np.isfinite(ratios).any():
+            err = np.abs(ratios[np.isfinite(ratios)] - 1.0)
+            inlet[name] = float(err.max())
+            out[f"inlet_u_rel_error_{name}"] = inlet[name]
+            out[f"inlet_u_rel_error_mean_{name}"] = float(np.abs(np.nanmean(ratios) - 1.0))
+    if inlet:
+        out["inlet_u_rel_error"] = max(inlet.values())
+    p = np.array([r["outlet_p_ratio"] for r in tail], float)
+    p = p[np.isfinite(p)]
+    if len(p):
+        out["outlet_p_rel_error"] = float(np.abs(p - 1.0).max())
+        out["outlet_p_rel_error_mean"] = float(abs(p.mean() - 1.0))
+    count = np.array([r["fluid_particles"] for r in tail], float)
+    out["fluid_particles_rel_range"] = float((count.max() - count.min()) / count.mean())
+    first, last = tail[0], tail[-1]
+    inflow = last["mass_in"] - first["mass_in"]
+    if len(tail) > 1 and inflow:
+        outflow = last["mass_out"] - first["mass_out"]
+        dt = last["time"] - first["time"]
+        out.update({"mass_flux_in": inflow / dt, "mass_flux_out": outflow / dt,
+                    "mass_flux_balance_rel": float(abs(inflow - outflow) / abs(inflow))})
+    out["check_window_s"] = [float(first["time"]), float(last["time"])]
+    return out

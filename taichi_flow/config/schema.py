@@ -263,6 +263,9 @@ class SPH(Strict):
     settling_time: float = Field(0.0, ge=0, description=(
         "s of damped start (velocities relaxed with time constant settling_time/10), to "
         "settle an initial state before the free run; 0 = off"))
+    buffer_capacity: float = Field(0.5, ge=0.05, le=4.0, description=(
+        "inlet/outlet channels: spare particle slots as a share of the initial fluid count "
+        "(the pool never reallocates; a run that fills it stops with a diagnosis)"))
     cells_per_support: int = Field(2, ge=1, le=3, description="neighbour-grid cells per κh")
     reorder_interval: int = Field(25, ge=1, description="steps between memory reorders")
     check_interval: int = Field(200, ge=1, description="steps between stability checks")
@@ -370,17 +373,48 @@ class Case(Strict):
     output: Output
     analysis: Analysis = Analysis()
 
+    def _sph_buffers_supported(self):
+        """SPH inlet/outlet buffers (thesis §4.2): a velocity inlet on the left and a pressure
+        outlet on the right of a channel between walls, flow along +x."""
+        b = self.boundaries
+        kinds = {side: getattr(b, side).type for side in SIDES}
+        if not any(k in ("velocity", "pressure") for k in kinds.values()):
+            return
+        if kinds["left"] != "velocity" or kinds["right"] != "pressure":
+            raise ValueError("boundaries: SPH inlet/outlet buffers need left: {type: velocity} "
+                             "and right: {type: pressure} (flow along +x); got left "
+                             f"'{kinds['left']}', right '{kinds['right']}'")
+        for side in ("bottom", "top"):
+            if kinds[side] != "wall" or getattr(b, side).velocity is not None:
+                raise ValueError(f"boundaries.{side}: an SPH inlet/outlet channel needs fixed "
+                                 f"walls at bottom and top; got '{kinds[side]}'")
+        for key in ("velocity", "second_fluid_velocity"):
+            u = getattr(b.left, key)
+            if u is not None and not (u[0] > 0 and u[1] == 0):
+                raise ValueError(f"boundaries.left.{key}: SPH inlets inject along +x: need "
+                                 f"[u > 0, 0], got {list(u)}")
+        span = b.left.second_fluid_span
+        if span is not None and not 0 <= span[0] < span[1] <= self.domain.size[1]:
+            raise ValueError(f"boundaries.left.second_fluid_span: {list(span)} must be an "
+                             f"interval inside [0, {self.domain.size[1]}] m")
+        if self.second_fluid is None and (span is not None or
+                                          b.left.second_fluid_velocity is not None):
+            raise ValueError("boundaries.left: second_fluid_span/velocity need a second_fluid")
+        if self.second_fluid is not None and (span is None) != \
+                (b.left.second_fluid_velocity is None):
+            raise ValueError("boundaries.left: give both second_fluid_span and "
+                             "second_fluid_velocity (or neither: fluid only)")
+
     def _multiphase_sph_supported(self):
         """What multiphase SPH has so far (issue 5): fixed walls (with a contact angle: three-phase
-        CSF-Π) and periodic sides."""
+        CSF-Π), periodic sides and inlet/outlet buffers."""
         for side in SIDES:
             bc = getattr(self.boundaries, side)
             if bc.type == "open" or (bc.type == "wall" and bc.velocity is not None):
-                raise ValueError(f"boundaries.{side}: multiphase SPH supports fixed walls and "
-                                 "periodic sides")
-        if self.analysis.capillary_rise or self.analysis.inlet_outlet:
-            raise ValueError("analysis: capillary_rise/inlet_outlet are not available for "
-                             "multiphase SPH yet")
+                raise ValueError(f"boundaries.{side}: multiphase SPH supports fixed walls, "
+                                 "periodic sides and velocity/pressure buffers")
+        if self.analysis.capillary_rise:
+            raise ValueError("analysis: capillary_rise is not available for multiphase SPH yet")
         if self.analysis.ghia is not None or self.analysis.poiseuille or \
                 self.analysis.hydrostatic or self.analysis.dam_break is not None:
             raise ValueError("analysis: ghia/poiseuille/hydrostatic/dam_break are single-phase "
@@ -415,6 +449,8 @@ class Case(Strict):
                 if getattr(self.analysis, name):
                     raise ValueError(f"analysis.{name}: needs a free surface; implemented for "
                                      "method 'sph' only")
+        if self.method == "sph":
+            self._sph_buffers_supported()
         if self.second_fluid is not None and self.method == "sph":
             self._multiphase_sph_supported()
         elif self.second_fluid is not None:

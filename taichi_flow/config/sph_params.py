@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass, field
 
 from ..sph.kernels import lattice_number_density, spec
-from .schema import SIDES
 from .units import UnitError, spacing_and_count
 
 DT_VISCOUS, DT_BODY_FORCE, DT_ACOUSTIC, DT_SURFACE_TENSION = 0.125, 0.25, 0.25, 0.25
@@ -81,11 +80,6 @@ def derive_sph(case) -> SPHSetup:
             raise UnitError("sph.resolution", s.resolution,
                             f"periodic {axis}-extent {length} m must be ≥ 3 κh = "
                             f"{3 * support:.4g} m for the cell grid", "raise sph.resolution")
-    for side in SIDES:
-        if getattr(case.boundaries, side).type in ("velocity", "pressure"):
-            raise UnitError(f"boundaries.{side}.type", getattr(case.boundaries, side).type,
-                            "SPH supports wall, periodic and open sides (inlet/outlet buffers "
-                            "come with the slug-flow cases)")
     terms = sound_speed_terms(case)
     fluids = [case.fluid] + ([case.second_fluid] if case.second_fluid is not None else [])
     heavy = max(f.density for f in fluids)

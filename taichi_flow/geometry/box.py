@@ -2,11 +2,13 @@
 
 Fluid sites sit at ((i + ½)Δp, (j + ½)Δp) inside the domain (and inside ``fluid_region``); each
 wall side adds ``layers`` rows of dummy particles at (k + ½)Δp outside the wall line (Adami
-convention, spec seed-sph §4 item 10). Periodic and open sides add none. Corner blocks belong to
-the left/right walls, so a moving lid spans only the fluid's width (a lid running over the corner
-blocks drags fluid into the side wall: measured in the cavity at 100², particles crossed the
-right wall at t = 15 s). The wall line is where LBM's half-way bounce-back puts it, so both
-methods see the same box.
+convention, spec seed-sph §4 item 10). Periodic and open sides add none. A velocity (inlet) or
+pressure (outlet) side adds ``layers`` columns of buffer particles (kinds INLET / OUTLET, thesis
+§4.2) and the walls along it run on over the buffer. Corner blocks belong to the left/right
+walls (to the bottom/top walls next to a buffer), so a moving lid spans only the fluid's width
+(a lid running over the corner blocks drags fluid into the side wall: measured in the cavity at
+100², particles crossed the right wall at t = 15 s). The wall line is where LBM's half-way
+bounce-back puts it, so both methods see the same box.
 """
 
 from __future__ import annotations
@@ -17,14 +19,15 @@ import numpy as np
 
 from ..config.schema import SIDES
 
-FLUID, NO_SLIP_WALL, SLIP_WALL = 0, 1, 2
+FLUID, NO_SLIP_WALL, SLIP_WALL, INLET, OUTLET = 0, 1, 2, 3, 4
+BUFFER_KINDS = {"velocity": INLET, "pressure": OUTLET}
 _NORMALS = {"left": (-1.0, 0.0), "right": (1.0, 0.0), "bottom": (0.0, -1.0), "top": (0.0, 1.0)}
 
 
 @dataclass(frozen=True)
 class ParticleLayout:
     positions: np.ndarray  # (n, 2)
-    kind: np.ndarray  # (n,) FLUID / NO_SLIP_WALL / SLIP_WALL
+    kind: np.ndarray  # (n,) FLUID / NO_SLIP_WALL / SLIP_WALL / INLET / OUTLET
     wall_velocity: np.ndarray  # (n, 2) prescribed wall velocity (0 for fluid)
     wall_normal: np.ndarray  # (n, 2) outward normal of the owning wall (0 for fluid)
     bounds: tuple[tuple[float, float], tuple[float, float]]  # box enclosing every particle
@@ -38,15 +41,20 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
     """Fluid and wall particles of the case's box at spacing ``dp`` (nx × ny lattice sites)."""
     b = case.boundaries
     walls = {side: getattr(b, side).type == "wall" for side in SIDES}
-    ext = {side: layers if walls[side] else 0 for side in SIDES}
+    buffers = {side: getattr(b, side).type in BUFFER_KINDS for side in SIDES}
+    ext = {side: layers if walls[side] or buffers[side] else 0 for side in SIDES}
     i = np.arange(-ext["left"], nx + ext["right"])
     j = np.arange(-ext["bottom"], ny + ext["top"])
     ii, jj = (a.ravel() for a in np.meshgrid(i, j, indexing="ij"))
     pos = np.column_stack([(ii + 0.5) * dp, (jj + 0.5) * dp])
     inside = (ii >= 0) & (ii < nx) & (jj >= 0) & (jj < ny)
     owner = np.full(ii.shape, "", dtype=object)
+    owner[ii < 0], owner[ii >= nx] = "left", "right"
+    owner[(ii < 0) & buffers["left"]] = owner[(ii >= nx) & buffers["right"]] = ""
     owner[jj < 0], owner[jj >= ny] = "bottom", "top"
-    owner[ii < 0], owner[ii >= nx] = "left", "right"  # corners belong to left/right
+    for side, column in (("left", ii < 0), ("right", ii >= nx)):  # walls own corners
+        if walls[side]:
+            owner[column] = side
     fluid = inside
     if case.fluid_region is not None:
         (x0, y0), (x1, y1) = case.fluid_region
@@ -55,6 +63,10 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
     keep = fluid | ~inside
     kind = np.where(fluid, FLUID, NO_SLIP_WALL)
     velocity = np.zeros((len(ii), 2))
+    for side, column in (("left", ii < 0), ("right", ii >= nx)):
+        if buffers[side]:
+            sel = column & (jj >= 0) & (jj < ny)
+            kind[sel] = BUFFER_KINDS[getattr(b, side).type]
     normal = np.zeros((len(ii), 2))
     for side in SIDES:
         sel = owner == side

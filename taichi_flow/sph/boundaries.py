@@ -14,13 +14,14 @@ normals of fluid particles at a wall see the interface continued into it (sph/su
 import taichi as ti
 
 from ..geometry import FLUID, SLIP_WALL
+from .state import carries_phase
 
 
 def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bool, real):
     """The wall-particle update; ``acceleration()`` is the body force (Adami pressure)."""
     u, p, theta, vol, rho, kind = state.u, state.p, state.theta, state.vol, state.rho, state.kind
     wall_u, wall_n = state.wall_u, state.wall_n
-    phase, wall_colour = state.phase, state.wall_colour
+    phase, wall_colour, m = state.phase, state.wall_colour, state.m
     colour = wall_colour is not None
     p0, theta0, mass = setup.p0, setup.theta_lattice, setup.mass
 
@@ -37,12 +38,15 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
             if ti.static(adami):
                 acc[5] += p[j] * w
                 acc[6] += rho[j] * acceleration().dot(xij) * w
-            if ti.static(colour):
+        if ti.static(colour):  # buffer particles carry their phase too
+            if carries_phase(kind[j]):
+                vw = W(r) * vol[j]
                 acc[7] += ti.cast(phase[j], real) * vw
+                acc[8] += vw
 
     @ti.func
     def update(i):
-        acc = ti.Vector([0.0] * 8, dt=real)
+        acc = ti.Vector([0.0] * 9, dt=real)
         grid.for_each_neighbour(i, pair, acc)
         ug = wall_u[i]
         pg, thg = ti.cast(p0, real), ti.cast(theta0, real)
@@ -60,11 +64,11 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
                 pg = acc[1] / acc[0]
                 thg = acc[4] / acc[0]
         if ti.static(colour):
-            wall_colour[i] = ti.select(acc[0] > 0, acc[7] / ti.max(acc[0], 1e-30), 0.0)
+            wall_colour[i] = ti.select(acc[8] > 0, acc[7] / ti.max(acc[8], 1e-30), 0.0)
         p[i] = pg
         theta[i] = thg
         vol[i] = 1.0 / thg
-        rho[i] = thg * mass
+        rho[i] = thg * m[i]
         u[i] = ug
 
     return update

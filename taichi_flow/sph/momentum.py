@@ -19,6 +19,7 @@ and with its symmetrised form ½(L_a + L_b)).
 import taichi as ti
 
 from ..geometry import FLUID
+from .state import carries_phase
 
 
 def make_accelerations(state, grid, F, setup, flags, real):
@@ -58,12 +59,12 @@ def make_accelerations(state, grid, F, setup, flags, real):
         if ti.static(two_phase):
             mu_i = ti.select(phase[i] == 0, mu_fluid, mu_second)
             mu_j = ti.select(phase[j] == 0, mu_fluid, mu_second)
-            mu_ij = ti.select(kind[j] == FLUID, 2.0 * mu_i * mu_j / (mu_i + mu_j), mu_i)
+            mu_ij = ti.select(carries_phase(kind[j]), 2.0 * mu_i * mu_j / (mu_i + mu_j), mu_i)
         force = -pair_p * gp + (mu_ij * (inv_ti2 + inv_tj2) * x_grad) * uij
         if ti.static(capillary):
             force -= (tension[i] * inv_ti2 + tension[j] * inv_tj2) @ gp
         if ti.static(interface_correction):  # fluid pairs of unlike phases push apart
-            unlike = kind[j] == FLUID and phase[j] != phase[i]
+            unlike = carries_phase(kind[j]) and phase[j] != phase[i]
             force -= ti.select(unlike, eps_corr, 0.0) * (inv_ti2 + inv_tj2) * gp
         acc[0] += force[0]
         acc[1] += force[1]

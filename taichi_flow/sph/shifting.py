@@ -14,7 +14,7 @@ after the drift. Only fluid particles move; ρ and u are not corrected (ρ is re
 
 import taichi as ti
 
-from ..geometry import FLUID
+from .state import carries_phase
 
 
 def make_shifting(state, grid, F, setup, coefficient: float, alpha_n: float, real):
@@ -31,7 +31,7 @@ def make_shifting(state, grid, F, setup, coefficient: float, alpha_n: float, rea
         acc[0] += g[0]
         acc[1] += g[1]
         if ti.static(two_phase):
-            if kind[j] == FLUID and phase[j] != phase[i]:
+            if carries_phase(kind[j]) and phase[j] != phase[i]:
                 acc[2] += g[0]
                 acc[3] += g[1]
 

@@ -24,9 +24,10 @@ from ..controls import (
     update_control,
     wall_speed_control,
 )
-from ..geometry import FLUID, box_particles
+from ..geometry import FLUID, INLET, OUTLET, box_particles
 from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
+from .buffers import BufferPool, make_buffer_motion, make_outlet_update
 from .corrections import make_gradient_correction
 from .density import make_eos, make_number_density
 from .integrator import make_leapfrog
@@ -79,16 +80,16 @@ class SPHSolver:
         self.layout = layout
         n = len(layout.positions)
         self.n_fluid = layout.n_fluid
-        self.n_wall = n - self.n_fluid
+        self.open_channel = b.left.type == "velocity"  # inlet/outlet buffers (sph/buffers.py)
+        self.n_wall = int(np.count_nonzero((layout.kind != FLUID) & (layout.kind != INLET)
+                                           & (layout.kind != OUTLET)))
         self.two_phase = case.second_fluid is not None
-        self.phase = np.zeros(n, dtype=np.int32)  # per layout particle: 0 fluid, 1 second fluid
-        if self.two_phase:
-            fluid = layout.kind == FLUID
-            self.phase[fluid] = inside_second_fluid(case, *layout.positions[fluid].T)
+        self.phase, self.buffer_velocity = self._buffer_phases(layout)
         has_tension = setup.sigma > 0
         self.wall_sigma = wall_contact_tension(case, layout, setup.sigma)
         has_wetting = has_tension and bool(np.any(self.wall_sigma != 0.0))
-        self.state = st = ParticleState(n, real, correction=s.kernel_correction,
+        capacity = n + int(s.buffer_capacity * (n - self.n_wall)) if self.open_channel else n
+        self.state = st = ParticleState(capacity, real, correction=s.kernel_correction,
                                         continuity=self.continuity, tension=has_tension,
                                         shifting=s.shifting, wetting=has_wetting,
                                         wall_colour=has_tension and self.n_wall > 0)
@@ -105,7 +106,7 @@ class SPHSolver:
                       if getattr(b, side).type == "open" else 0.0 for side in sides]
             lo.append(a - margin[0])
             hi.append(bnd + margin[1])
-        self.grid = grid = CellGrid(st.x, n, lo, hi, setup.support, periodic,
+        self.grid = grid = CellGrid(st.x, capacity, lo, hi, setup.support, periodic,
                                     s.cells_per_support)
 
         W, F = make_kernel(s.kernel, setup.h)
@@ -155,11 +156,30 @@ class SPHSolver:
                     vol[i] = 1.0 / theta[i]
                     p[i] = eos(theta[i] * mass_fluid)  # ρ/ρ0_α = Θ/Θ_lattice, any phase
 
+        open_channel = self.open_channel
+        self.pool, outlet_update, buffer_motion = None, None, None
+        if open_channel:
+            width = setup.wall_layers * setup.dp
+            self.pool = BufferPool(st, lengths[0], width, setup.dp)
+            self.outlet_pressure = setup.p0 + b.right.pressure  # p^p, absolute
+            rho_out = setup.rho0 * max((self.outlet_pressure - setup.p0) / setup.B + 1.0,
+                                       1e-6) ** (1.0 / setup.gamma)  # inverse EOS of p^p
+            theta_out = rho_out / setup.mass
+            outlet_update = make_outlet_update(st, grid, W, setup, theta_out,
+                                               self.outlet_pressure, real)
+            buffer_motion = make_buffer_motion(st, lengths[1])
+
         @ti.func
         def wall_loop(n):
             for i in range(n):
-                if kind[i] != FLUID:
-                    wall_update(i)
+                if ti.static(open_channel):
+                    if kind[i] == OUTLET:
+                        outlet_update(i)
+                    elif kind[i] != FLUID:
+                        wall_update(i)
+                else:
+                    if kind[i] != FLUID:
+                        wall_update(i)
 
         capillary = make_capillary_tensor(st, grid, F, setup.sigma, has_wetting, real) \
             if has_tension else None
@@ -190,6 +210,8 @@ class SPHSolver:
             for i in range(n):
                 if kind[i] == FLUID:
                     leapfrog(i, dt, first, damping)
+                elif ti.static(open_channel):
+                    buffer_motion(i, dt)
 
         @ti.kernel
         def advance(n: ti.i32, dt: real, first: ti.i32, damping: real):
@@ -232,6 +254,29 @@ class SPHSolver:
         self._fluid_state = fluid_state
         self.reset()
 
+    def _buffer_phases(self, layout):
+        """Phase (0 fluid, 1 second fluid) of every layout particle, and the prescribed velocity
+        of the inlet particles (the inlet's phase map: second_fluid_span of the left side)."""
+        case = self.case
+        n = len(layout.positions)
+        phase = np.zeros(n, dtype=np.int32)
+        velocity = np.zeros((n, 2))
+        fluid_like = (layout.kind == FLUID) | (layout.kind == OUTLET)
+        if self.two_phase:
+            phase[fluid_like] = inside_second_fluid(case, *layout.positions[fluid_like].T)
+        if self.open_channel:
+            left = case.boundaries.left
+            inlet = layout.kind == INLET
+            y = layout.positions[:, 1]
+            if left.second_fluid_span is not None:
+                s0, s1 = left.second_fluid_span
+                phase[inlet] = (y[inlet] >= s0) & (y[inlet] < s1)
+            velocity[inlet] = left.velocity
+            if left.second_fluid_velocity is not None:
+                velocity[inlet & (phase == 1)] = left.second_fluid_velocity
+            velocity[layout.kind == OUTLET] = case.initial_velocity
+        return phase, velocity
+
     def reset(self) -> None:
         """Back to the initial particles at t = 0 (kernels kept; controls keep their values)."""
         setup, case, layout = self.setup, self.case, self.layout
@@ -242,7 +287,7 @@ class SPHSolver:
         if case.initial_profile == "parabolic":
             eta = layout.positions[:, 1:2] / case.domain.size[1]
             u_init = u_init * 4.0 * eta * (1.0 - eta)
-        wall_u = layout.wall_velocity * self._wall_scale()
+        wall_u = layout.wall_velocity * self._wall_scale() + self.buffer_velocity
         u0 = np.where(fluid[:, None], u_init, wall_u)
         rho = np.full(n, setup.rho0)
         mass = np.asarray(setup.mass_phase)[self.phase]  # m_α = ρ0_α / Θ_lattice (walls: fluid's)
@@ -257,6 +302,8 @@ class SPHSolver:
                         phase=self.phase,
                         **({"wall_sigma": self.wall_sigma} if self.has_wetting else {}),
                         pid=np.arange(n, dtype=np.int32))
+        if self.pool is not None:
+            self.pool.reset(n)
         self._fluid_state(n)
         self.steps, self.time = 0, 0.0
         self._host_cache = None
@@ -287,6 +334,8 @@ class SPHSolver:
                 self.state.reorder(self.grid.order)
             damping = relax if self.steps * self.dt < settle else 1.0
             self._advance(self.state.n, self.dt, int(self.steps == 0), damping)
+            if self.pool is not None:
+                self.state.n = self.pool.transfer(self.state.n)
             self.steps += 1
         self.time = self.steps * self.dt
         self._host_cache = None
@@ -375,10 +424,45 @@ class SPHSolver:
                 **({"mass_fluid": float(m[d["phase"][fluid] == 0].sum()),
                     "mass_second_fluid": float(m[d["phase"][fluid] == 1].sum())}
                    if self.two_phase else {}),
+                **(self._buffer_diagnostics(d) if self.pool is not None else {}),
                 "mean_neighbours": float(d["neighbours"][fluid].mean()) if self.steps else None,
                 "front_x": float(d["x"][fluid][:, 0].max()) + 0.5 * self.setup.dp
                 if finite else math.nan,
                 "finite": finite}
+
+    def _buffer_diagnostics(self, d: dict) -> dict:
+        """Particle count, the fluid mass that crossed inlet and outlet, and the thesis §4.2
+        check: mean u_x per phase of the fluid within κh of the inlet over its prescribed value,
+        mean p of the fluid within κh of the outlet over p^p."""
+        mass_in, mass_out = self.pool.mass_crossed()
+        fluid = d["kind"] == FLUID
+        x, support = d["x"][:, 0], self.setup.support
+        left = self.case.boundaries.left
+        near_in = fluid & (x < support)
+        near_out = fluid & (x > self.case.domain.size[0] - support)
+        out = {"particles": int(len(x)), "fluid_particles": int(fluid.sum()),
+               "mass_in": mass_in, "mass_out": mass_out,
+               "outlet_p_ratio": float(d["p"][near_out].mean() / self.outlet_pressure)
+               if near_out.any() else float("nan")}
+        targets = {0: left.velocity[0]}
+        if left.second_fluid_velocity is not None:
+            targets[1] = left.second_fluid_velocity[0]
+        for phase, target in targets.items():
+            sel = near_in & (d["phase"] == phase)
+            name = "fluid" if phase == 0 else "second_fluid"
+            out[f"inlet_u_ratio_{name}"] = float(d["u"][sel, 0].mean() / target) \
+                if sel.any() else float("nan")
+        return out
+
+    @property
+    def series_columns(self) -> list[str]:
+        """Extra series.csv columns of this solver (the buffer check of open channels)."""
+        if self.pool is None:
+            return []
+        names = ["particles", "fluid_particles", "outlet_p_ratio", "inlet_u_ratio_fluid"]
+        if self.case.boundaries.left.second_fluid_velocity is not None:
+            names.append("inlet_u_ratio_second_fluid")
+        return names
 
     def _density_ratio(self, d: dict) -> np.ndarray:
         """ρ/ρ0 of each particle's own phase (= Θ/Θ_lattice)."""
@@ -392,6 +476,10 @@ class SPHSolver:
         where = f"step {self.steps} (t = {self.time:.6g} s)"
         knobs = (f"Δt = {self.dt:.4g} s, c = {self.setup.c:.4g} m/s, h = {self.setup.h:.4g} m; "
                  "raise sph.resolution, sph.sound_speed or sph.artificial_viscosity")
+        if self.pool is not None and self.pool.overflow[None] > 0:
+            return (f"the particle pool ({self.state.capacity} = initial count + "
+                    f"sph.buffer_capacity × the fluid and buffer particles) is full at "
+                    f"{where}: more fluid came in than left; raise sph.buffer_capacity")
         for name, arr in (("position", d["x"]), ("velocity", d["u"]), ("density", d["rho"])):
             bad = ~np.isfinite(arr.reshape(len(arr), -1)).all(axis=1)
             if bad.any():
@@ -425,6 +513,8 @@ class SPHSolver:
     def describe(self) -> dict:
         s = self.setup
         return {"particles": self.state.n, "fluid_particles": self.n_fluid,
+                **({"particle_capacity": self.state.capacity,
+                    "buffer_layers": self.setup.wall_layers} if self.pool is not None else {}),
                 "wall_particles": self.n_wall, "dp": s.dp, "h": s.h, "kernel": s.kernel,
                 "support": s.support, "wall_layers": s.wall_layers, "sound_speed": s.c,
                 "sound_speed_terms": s.sound_speed_terms, "B": s.B, "p0": s.p0,

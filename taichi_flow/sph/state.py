@@ -12,6 +12,8 @@ memory locality.
 import numpy as np
 import taichi as ti
 
+from ..geometry import FLUID, INLET
+
 VECTOR_FIELDS = ("x", "u", "v_half", "a", "wall_u", "wall_n")
 SCALAR_FIELDS = ("m", "theta", "vol", "rho", "p")
 CONTINUITY_FIELDS = ("drho", "drho_prev")  # allocated only with the continuity equation
@@ -42,6 +44,7 @@ class ParticleState:
         self._scratch = {"vector": ti.Vector.field(2, real, capacity),
                          "scalar": ti.field(real, capacity), "int": ti.field(ti.i32, capacity)}
         self._reorder = self._make_reorder()
+        self.copy_particle = self._make_copy()
 
     def load(self, **arrays) -> None:
         """Set the first n entries of the named fields from numpy arrays of equal length."""
@@ -62,10 +65,26 @@ class ParticleState:
         """The first n entries of a field as a numpy array."""
         return getattr(self, name).to_numpy()[: self.n]
 
+    def _persistent_fields(self) -> list:
+        """Every field a particle carries from step to step (the rest is recomputed)."""
+        return [getattr(self, name) for name in VECTOR_FIELDS + self.scalar_fields + INT_FIELDS]
+
+    def _make_copy(self):
+        fields = self._persistent_fields()
+
+        @ti.func
+        def copy_particle(src, dst):
+            """Particle dst becomes a copy of particle src (buffer spawns and compaction)."""
+            for field in ti.static(fields):
+                field[dst] = field[src]
+
+        return copy_particle
+
     def _make_reorder(self):
-        groups = [(getattr(self, name), self._scratch["vector"]) for name in VECTOR_FIELDS] + \
-            [(getattr(self, name), self._scratch["scalar"]) for name in self.scalar_fields] + \
-            [(getattr(self, name), self._scratch["int"]) for name in INT_FIELDS]
+        scratch = [self._scratch["vector"]] * len(VECTOR_FIELDS) + \
+            [self._scratch["scalar"]] * len(self.scalar_fields) + \
+            [self._scratch["int"]] * len(INT_FIELDS)
+        groups = list(zip(self._persistent_fields(), scratch, strict=True))
 
         @ti.kernel
         def reorder(n: ti.i32, order: ti.template()):
@@ -80,3 +99,10 @@ class ParticleState:
     def reorder(self, order) -> None:
         """Permute particles so that particle k becomes the old particle order[k]."""
         self._reorder(self.n, order)
+
+
+@ti.func
+def carries_phase(kind):
+    """Fluid and buffer particles: their own phase, mass and colour take part in the two-phase
+    terms (the interface stress is computed inside the buffers too, thesis §4.2); walls do not."""
+    return kind == FLUID or kind >= INLET

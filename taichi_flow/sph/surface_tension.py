@@ -21,7 +21,7 @@ towards each fluid. Without a contact angle (θ = 90°) walls carry Π = 0.
 
 import taichi as ti
 
-from ..geometry import FLUID
+from .state import carries_phase
 
 
 def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
@@ -44,8 +44,8 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
     @ti.func
     def pair(i, j, xij, r, acc: ti.template()):
         w = vol[j] * vol[j] * F(r)  # ∇_a W_ab / Θ_b² = F(r) x_ab / Θ_b²
-        if kind[j] == FLUID:
-            if kind[i] == FLUID:
+        if carries_phase(kind[j]):
+            if carries_phase(kind[i]):
                 if phase[j] != phase[i]:
                     acc[0] += w * xij[0]
                     acc[1] += w * xij[1]
@@ -53,7 +53,7 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
                 k = ti.select(phase[j] == 1, 0, 2)
                 acc[k] += w * xij[0]
                 acc[k + 1] += w * xij[1]
-        elif kind[i] == FLUID:
+        elif carries_phase(kind[i]):
             if ti.static(walls):  # the interface continued into the wall by its colour
                 share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
                 acc[0] += share * w * xij[0]
@@ -71,11 +71,11 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
         acc = ti.Vector([0.0] * 6, dt=real)
         n = ti.Vector([0.0, 0.0], dt=real)
         pi = ti.Matrix.zero(real, 2, 2)
-        if kind[i] == FLUID or ti.static(wetting):
+        if carries_phase(kind[i]) or ti.static(wetting):
             grid.for_each_neighbour(i, pair, acc)
             n = theta[i] * ti.Vector([acc[0], acc[1]])
             second = theta[i] * ti.Vector([acc[2], acc[3]])
-            if kind[i] == FLUID:
+            if carries_phase(kind[i]):
                 pi = tensor(n, sigma)
                 if ti.static(wetting):
                     if acc[5] != 0:
