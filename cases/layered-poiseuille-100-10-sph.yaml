@@ -23,6 +23,11 @@ boundaries:
   top: {type: wall}
 time: {t_end: 12.0}
 reference: {velocity: 0.02, length: 0.1}
-sph: {resolution: 60, h_over_dp: 2.0, background_pressure: 1.0}
+# Background pressure 0 (not the thesis' p0 = c²ρ0/γ): with p0 = B the Hu & Adams pressure term
+# (p_a/Θ_a² + p_b/Θ_b²)∇W carries a lattice-restoring force ~p0 that is 10⁴ x the light layer's
+# viscous stress μ du/dy here, and the light layer slides as a plug (measured at 30 across,
+# 3.5 s: profile L2 0.21 with p0 = B, 0.021 with p0 = 0, also without shifting, and with p0 = B
+# at the case's c it blows up at step 600). Shifting keeps the particles regular instead.
+sph: {resolution: 60, h_over_dp: 2.0, background_pressure: 0.0, shifting: true}
 output: {interval: 1.0, frame_quantity: phase, streamlines: false}
 analysis: {layered_poiseuille: true}
