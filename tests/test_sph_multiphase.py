@@ -105,6 +105,21 @@ def test_layered_poiseuille_density_ratio_5(tmp_path):
     assert m["profile_l2"] < 0.03, m
 
 
+@pytest.mark.validation
+def test_layered_poiseuille_density_ratio_100(tmp_path):
+    case = load_case(CASES / "layered-poiseuille-100-10-sph.yaml", QUICK)
+    m = run(case, tmp_path, progress=False).summary["metrics"]
+    assert m["profile_l2"] < 0.03, m
+
+
+def test_viscous_step_limit_uses_the_interface_pair_viscosity():
+    """A light particle next to a viscous heavy phase diffuses with μ_harmonic/ρ_light."""
+    case = load_case(CASES / "layered-poiseuille-100-10-sph.yaml")
+    s = derive_sph(case)
+    mu_pair = 2 * 0.1 * 0.01 / 0.11
+    assert s.dt_limits["viscous"] == pytest.approx(0.125 * s.h**2 / (mu_pair / 1.0), rel=1e-9)
+
+
 def test_interface_correction_pushes_unlike_phases_apart_and_only_there():
     sets = ["sph.resolution=30", "surface_tension=0.0"]
     plain = _solver("static-bubble-5-2-sph.yaml", sets)

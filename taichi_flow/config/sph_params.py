@@ -66,6 +66,17 @@ def sound_speed_terms(case) -> dict:
     return terms
 
 
+def interface_diffusivity(fluids) -> float:
+    """The largest momentum diffusivity a particle sees: max over phases α and neighbour phases β
+    of μ_αβ/ρ_α, with μ_αβ the harmonic mean the pair term uses (sph/momentum.py). A light
+    particle next to a more viscous heavy phase diffuses faster than its own ν: ρ 100 / μ 10
+    gives 0.0182 against ν_light = 0.01 m²/s, and with ν_max in eq. 2.6.4 the layered flow blew
+    up at step 600 (measured)."""
+    mus = [f.density * f.viscosity for f in fluids]
+    return max(max(mu_a, *(2.0 * mu_a * mu_b / (mu_a + mu_b) for mu_b in mus)) / f.density
+               for f, mu_a in zip(fluids, mus, strict=True))
+
+
 def derive_sph(case) -> SPHSetup:
     """SPH parameters of a validated case; raises UnitError naming the key at fault."""
     s = case.sph
@@ -92,8 +103,8 @@ def derive_sph(case) -> SPHSetup:
     B = c * c * rho0 / s.gamma
     theta = lattice_number_density(s.kernel, s.h_over_dp) / dp**2
     g = math.hypot(*case.body_force)
-    nu_max = max(f.viscosity for f in fluids)
-    limits = {"viscous": DT_VISCOUS * h * h / nu_max, "acoustic": DT_ACOUSTIC * h / max(c_phase)}
+    limits = {"viscous": DT_VISCOUS * h * h / interface_diffusivity(fluids),
+              "acoustic": DT_ACOUSTIC * h / max(c_phase)}
     if g > 0:
         limits["body_force"] = DT_BODY_FORCE * math.sqrt(h / g)
     sigma = case.surface_tension if case.second_fluid is not None else 0.0
