@@ -79,12 +79,13 @@ def particle_grid(snapshot: dict, domain_size) -> dict:
                        "u": np.stack([grid["ux"], grid["uy"]], axis=-1)}}
 
 
-def buffer_check_errors(history: list[dict], settle_fraction: float = 0.2) -> dict:
+def buffer_check_errors(history: list[dict], settle_fraction: float = 0.5) -> dict:
     """The thesis §4.2 inlet/outlet check from an SPH run's diagnostics rows (one per output).
 
     Each row holds the mean u_x per phase of the fluid within κh of the inlet over its
     prescribed value and the mean p within κh of the outlet over p^p (SPHSolver diagnostics).
-    Over the outputs after the first ``settle_fraction`` of the run (the start from rest):
+    Over the outputs after the first ``settle_fraction`` of the run (the start from rest and the
+    adjustment of the layers; measured in the thesis §4.2 check: stationary after ≈ 15 s of 30):
     largest and mean relative errors, the particle-count range over its mean, and the share of
     the inflowing fluid mass that did not leave (0 in a stationary state). Same metric names as
     the grid version (analysis.bubbles.inlet_outlet_errors).

@@ -23,9 +23,11 @@ outlet, outlet back before L becomes fluid; outlet particles past the buffer's e
 flowed back into the inlet buffer are removed. The pool has a fixed capacity: new particles are
 appended, removed ones are filled by the last live particles (parallel compaction), so the
 particles stay contiguous and nothing is reallocated. The fluid mass that crossed the inlet and
-the outlet is summed in float64.
+the outlet is summed in float64, and every step samples the boundary check (the thesis'
+"normalized average": means within κh of the inlet and outlet over the last 10 steps).
 """
 
+import numpy as np
 import taichi as ti
 
 from ..geometry import FLUID, INLET, OUTLET
@@ -97,7 +99,9 @@ def make_buffer_motion(state, height: float):
 class BufferPool:
     """Particle creation, conversion and removal at the buffers on a fixed-capacity pool."""
 
-    def __init__(self, state, length: float, width: float, dp: float):
+    SAMPLES = 10  # time steps in the thesis' "normalized average" (§4.2)
+
+    def __init__(self, state, length: float, width: float, dp: float, support: float):
         self.state = state
         capacity = state.capacity
         self.count = ti.field(ti.i32, ())  # live particles after the last transfer
@@ -112,6 +116,10 @@ class BufferPool:
         self._movers = ti.field(ti.i32, capacity)
         self._tally = ti.field(ti.i32, 3)  # dead, holes, movers
         self._transfer = self._make_transfer(capacity, length, width, -0.5 * dp)
+        # per step (ring of SAMPLES rows): Σu_x, count of each phase within κh of the inlet,
+        # Σp, count of the fluid within κh of the outlet
+        self.samples = ti.field(ti.f64, (self.SAMPLES, 6))
+        self._sample = self._make_sample(length, support)
 
     def reset(self, n: int) -> None:
         self.count[None] = n
@@ -120,11 +128,46 @@ class BufferPool:
         self.created[None] = 0
         self.removed[None] = 0
         self.flux.fill(0.0)
+        self.samples.fill(0.0)
 
-    def transfer(self, n: int) -> int:
-        """Apply the buffer transitions to particles 0..n-1; returns the new live count."""
+    def transfer(self, n: int, step: int) -> int:
+        """Apply the buffer transitions to particles 0..n-1 and sample the boundary check at
+        this step; returns the new live count."""
         self._transfer(n)
-        return int(self.count[None])
+        count = int(self.count[None])
+        self._sample(count, step % self.SAMPLES)
+        return count
+
+    def boundary_means(self) -> tuple[float, float, float]:
+        """Mean u_x of each phase (fluid, second fluid) within κh of the inlet and mean p within
+        κh of the outlet over the fluid particles of the last SAMPLES steps (NaN if none)."""
+        total = self.samples.to_numpy().sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return tuple(float(total[k] / total[k + 1]) if total[k + 1] else float("nan")
+                         for k in (0, 2, 4))
+
+    def _make_sample(self, length, support):
+        x, u, p, kind, phase = self.state.x, self.state.u, self.state.p, self.state.kind, \
+            self.state.phase
+        samples = self.samples
+        outlet_from = length - support
+
+        @ti.kernel
+        def sample(n: ti.i32, slot: ti.i32):
+            for k in range(6):
+                samples[slot, k] = 0.0
+            for i in range(n):
+                if kind[i] == FLUID:
+                    xi = x[i][0]
+                    if xi < support:
+                        column = 2 * phase[i]
+                        samples[slot, column] += ti.cast(u[i][0], ti.f64)
+                        samples[slot, column + 1] += 1.0
+                    elif xi > outlet_from:
+                        samples[slot, 4] += ti.cast(p[i], ti.f64)
+                        samples[slot, 5] += 1.0
+
+        return sample
 
     def mass_crossed(self) -> tuple[float, float]:
         """(net fluid mass in through the inlet, net fluid mass out through the outlet)."""

@@ -160,7 +160,7 @@ class SPHSolver:
         self.pool, outlet_update, buffer_motion = None, None, None
         if open_channel:
             width = setup.wall_layers * setup.dp
-            self.pool = BufferPool(st, lengths[0], width, setup.dp)
+            self.pool = BufferPool(st, lengths[0], width, setup.dp, setup.support)
             self.outlet_pressure = setup.p0 + b.right.pressure  # p^p, absolute
             rho_out = setup.rho0 * max((self.outlet_pressure - setup.p0) / setup.B + 1.0,
                                        1e-6) ** (1.0 / setup.gamma)  # inverse EOS of p^p
@@ -335,7 +335,7 @@ class SPHSolver:
             damping = relax if self.steps * self.dt < settle else 1.0
             self._advance(self.state.n, self.dt, int(self.steps == 0), damping)
             if self.pool is not None:
-                self.state.n = self.pool.transfer(self.state.n)
+                self.state.n = self.pool.transfer(self.state.n, self.steps)
             self.steps += 1
         self.time = self.steps * self.dt
         self._host_cache = None
@@ -433,25 +433,16 @@ class SPHSolver:
     def _buffer_diagnostics(self, d: dict) -> dict:
         """Particle count, the fluid mass that crossed inlet and outlet, and the thesis §4.2
         check: mean u_x per phase of the fluid within κh of the inlet over its prescribed value,
-        mean p of the fluid within κh of the outlet over p^p."""
+        mean p of the fluid within κh of the outlet over p^p, both over the last 10 steps."""
         mass_in, mass_out = self.pool.mass_crossed()
-        fluid = d["kind"] == FLUID
-        x, support = d["x"][:, 0], self.setup.support
+        u_fluid, u_second, p_out = self.pool.boundary_means()
         left = self.case.boundaries.left
-        near_in = fluid & (x < support)
-        near_out = fluid & (x > self.case.domain.size[0] - support)
-        out = {"particles": int(len(x)), "fluid_particles": int(fluid.sum()),
+        out = {"particles": int(len(d["x"])), "fluid_particles": int((d["kind"] == FLUID).sum()),
                "mass_in": mass_in, "mass_out": mass_out,
-               "outlet_p_ratio": float(d["p"][near_out].mean() / self.outlet_pressure)
-               if near_out.any() else float("nan")}
-        targets = {0: left.velocity[0]}
+               "outlet_p_ratio": p_out / self.outlet_pressure,
+               "inlet_u_ratio_fluid": u_fluid / left.velocity[0]}
         if left.second_fluid_velocity is not None:
-            targets[1] = left.second_fluid_velocity[0]
-        for phase, target in targets.items():
-            sel = near_in & (d["phase"] == phase)
-            name = "fluid" if phase == 0 else "second_fluid"
-            out[f"inlet_u_ratio_{name}"] = float(d["u"][sel, 0].mean() / target) \
-                if sel.any() else float("nan")
+            out["inlet_u_ratio_second_fluid"] = u_second / left.second_fluid_velocity[0]
         return out
 
     @property
