@@ -3,7 +3,10 @@
 The static bubble of cases/static-bubble-5-2-sph.yaml (periodic box, no walls) at 316² = 99 856
 particles, f64 and f32, one process: one phase (no second fluid, no σ: the single-phase path),
 two phases without σ (harmonic-mean viscosity and the phase field only), + CSF-Π surface tension
-(normals and Π pass), + interface correction, + kernel-gradient correction. Median of
+(normals and Π pass), + interface correction, + kernel-gradient correction; then the
+inlet/outlet check channel (10:1, resolution/10 across: ~10⁵ particles at the default) with
+periodic ends against inlet/outlet buffers (the pool's spawn/compaction kernel and the
+boundary sampling included; the rate counts all particles). Median of
 ``--repeats`` timings of whole fused steps after compilation, particle-steps/s and the mean
 neighbour count. Writes benchmarks/results/sph-multiphase-throughput.md.
 
@@ -35,6 +38,14 @@ VARIANTS = [  # label, overrides
     ("+ kernel-gradient correction", ["sph.interface_correction=auto",
                                       "sph.kernel_correction=true"]),
 ]
+# the inlet/outlet check channel (walls top and bottom), periodic ends against buffers
+CHANNEL = ROOT / "cases" / "inlet-outlet-check-sph.yaml"
+CHANNEL_VARIANTS = [
+    ("channel, periodic ends", ["boundaries.left={type: periodic}",
+                                "boundaries.right={type: periodic}",
+                                "analysis.inlet_outlet=false"]),
+    ("channel + inlet/outlet buffers", []),
+]
 
 
 def main() -> None:
@@ -47,16 +58,20 @@ def main() -> None:
     rows = []
     for precision in args.precisions:
         backend.init(arch="cpu", precision=precision)
-        for label, sets in VARIANTS:
-            case = load_case(ROOT / "cases" / "static-bubble-5-2-sph.yaml",
-                             [f"sph.resolution={args.resolution}", *sets])
+        channel = [(CHANNEL, label, [f"sph.resolution={args.resolution // 10}", *sets])
+                   for label, sets in CHANNEL_VARIANTS]
+        bubble = [(ROOT / "cases" / "static-bubble-5-2-sph.yaml", label,
+                   [f"sph.resolution={args.resolution}", *sets]) for label, sets in VARIANTS]
+        for path, label, sets in bubble + channel:
+            case = load_case(path, sets)
             solver = SPHSolver(case)
             rate, n = timed_steps(solver, args.seconds, args.repeats)
             neighbours = solver.diagnostics()["mean_neighbours"]
             rows.append((precision, label, solver.work_per_step, rate, neighbours, n))
             print(f"{precision} {label:32s} {solver.work_per_step} particles  "
                   f"{rate / 1e6:.3f} M particle-steps/s  neighbours {neighbours:.1f}", flush=True)
-    lines = ["# Multiphase SPH throughput by feature (static bubble, periodic, no walls)\n",
+    lines = ["# Multiphase SPH throughput by feature (static bubble, periodic, no walls; then "
+             "the inlet/outlet channel)\n",
              f"- {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, {os.cpu_count()} "
              f"cores, CPU backend; `python benchmarks/sph_multiphase_throughput.py --resolution "
              f"{args.resolution} --repeats {args.repeats}`; median of the repeats, whole fused "

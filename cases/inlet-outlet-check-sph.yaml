@@ -27,6 +27,9 @@ boundaries:
   top: {type: wall}
 time: {t_end: 30.0}
 reference: {velocity: 1.4, length: 1.0}
-sph: {resolution: 31, h_over_dp: 2.0, shifting: true}
+# Interface correction ε = L_ref/h (thesis §2.7.3 "for all simulations"): without it the heavy
+# layer frays into single particles scattered through the light one (measured, 30 s:
+# renders/inlet-outlet-check-sph-no-ic-t30s.png); with it the interface stays one line.
+sph: {resolution: 31, h_over_dp: 2.0, shifting: true, interface_correction: auto}
 output: {interval: 0.5, frame_quantity: phase, streamlines: false}
 analysis: {inlet_outlet: true}
