@@ -4,8 +4,8 @@ The static bubble of cases/static-bubble-5-2-sph.yaml (periodic box, no walls) a
 particles, f64 and f32, one process: one phase (no second fluid, no σ: the single-phase path),
 two phases without σ (harmonic-mean viscosity and the phase field only), + CSF-Π surface tension
 (normals and Π pass), + interface correction, + kernel-gradient correction; then the
-inlet/outlet check channel (10:1, resolution/10 across: ~10⁵ particles at the default) with
-periodic ends against inlet/outlet buffers (the pool's spawn/compaction kernel and the
+inlet/outlet check channel (10:1, resolution/√10 across: ~10⁵ particles at the default) with
+wall ends and periodic ends against inlet/outlet buffers (the pool's spawn/compaction kernel and the
 boundary sampling included; the rate counts all particles). Median of
 ``--repeats`` timings of whole fused steps after compilation, particle-steps/s and the mean
 neighbour count. Writes benchmarks/results/sph-multiphase-throughput.md.
@@ -41,6 +41,8 @@ VARIANTS = [  # label, overrides
 # the inlet/outlet check channel (walls top and bottom), periodic ends against buffers
 CHANNEL = ROOT / "cases" / "inlet-outlet-check-sph.yaml"
 CHANNEL_VARIANTS = [
+    ("channel, wall ends", ["boundaries.left={type: wall}", "boundaries.right={type: wall}",
+                            "analysis.inlet_outlet=false"]),
     ("channel, periodic ends", ["boundaries.left={type: periodic}",
                                 "boundaries.right={type: periodic}",
                                 "analysis.inlet_outlet=false"]),
@@ -58,7 +60,8 @@ def main() -> None:
     rows = []
     for precision in args.precisions:
         backend.init(arch="cpu", precision=precision)
-        channel = [(CHANNEL, label, [f"sph.resolution={args.resolution // 10}", *sets])
+        across = round(args.resolution / 10**0.5)  # a 10:1 channel of as many particles
+        channel = [(CHANNEL, label, [f"sph.resolution={across}", *sets])
                    for label, sets in CHANNEL_VARIANTS]
         bubble = [(ROOT / "cases" / "static-bubble-5-2-sph.yaml", label,
                    [f"sph.resolution={args.resolution}", *sets]) for label, sets in VARIANTS]
