@@ -400,10 +400,6 @@ class Case(Strict):
         if self.second_fluid is None and (span is not None or
                                           b.left.second_fluid_velocity is not None):
             raise ValueError("boundaries.left: second_fluid_span/velocity need a second_fluid")
-        if self.second_fluid is not None and (span is None) != \
-                (b.left.second_fluid_velocity is None):
-            raise ValueError("boundaries.left: give both second_fluid_span and "
-                             "second_fluid_velocity (or neither: fluid only)")
 
     def _multiphase_sph_supported(self):
         """What multiphase SPH has so far (issue 5): fixed walls (with a contact angle: three-phase
@@ -449,6 +445,13 @@ class Case(Strict):
                 if getattr(self.analysis, name):
                     raise ValueError(f"analysis.{name}: needs a free surface; implemented for "
                                      "method 'sph' only")
+        if self.second_fluid is not None:
+            for side in SIDES:  # a two-phase inlet names both or neither (both methods)
+                bc = getattr(self.boundaries, side)
+                if bc.type == "velocity" and (bc.second_fluid_span is None) != \
+                        (bc.second_fluid_velocity is None):
+                    raise ValueError(f"boundaries.{side}: give both second_fluid_span and "
+                                     "second_fluid_velocity (or neither: fluid only)")
         if self.method == "sph":
             self._sph_buffers_supported()
         if self.second_fluid is not None and self.method == "sph":
@@ -462,10 +465,6 @@ class Case(Strict):
                                      "implemented for two fluids")
                 if bc.type in ("velocity", "pressure"):
                     open_sides.append(side)
-                if bc.type == "velocity" and (bc.second_fluid_span is None) != \
-                        (bc.second_fluid_velocity is None):
-                    raise ValueError(f"boundaries.{side}: give both second_fluid_span and "
-                                     "second_fluid_velocity (or neither: fluid only)")
             for a, b in (("left", "bottom"), ("left", "top"), ("right", "bottom"),
                          ("right", "top")):
                 if a in open_sides and b in open_sides:

@@ -49,8 +49,6 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
     pos = np.column_stack([(ii + 0.5) * dp, (jj + 0.5) * dp])
     inside = (ii >= 0) & (ii < nx) & (jj >= 0) & (jj < ny)
     owner = np.full(ii.shape, "", dtype=object)
-    owner[ii < 0], owner[ii >= nx] = "left", "right"
-    owner[(ii < 0) & buffers["left"]] = owner[(ii >= nx) & buffers["right"]] = ""
     owner[jj < 0], owner[jj >= ny] = "bottom", "top"
     for side, column in (("left", ii < 0), ("right", ii >= nx)):  # walls own corners
         if walls[side]:

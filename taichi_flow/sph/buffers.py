@@ -50,10 +50,7 @@ def make_outlet_update(state, grid, W, setup, theta_prescribed: float, p_prescri
             acc[2] += u[j][0] * vw
             acc[3] += u[j][1] * vw
             acc[4] += w
-            acc[5] += u[j][0] * vw  # the convective mean runs over fluid ...
-            acc[6] += u[j][1] * vw
-            acc[7] += vw
-        elif kind[j] == OUTLET:  # ... and outlet particles (their own motion)
+        elif kind[j] == OUTLET:  # the convective mean also runs over the outlet's own motion
             acc[5] += wall_u[j][0] * vw
             acc[6] += wall_u[j][1] * vw
             acc[7] += vw
@@ -62,7 +59,7 @@ def make_outlet_update(state, grid, W, setup, theta_prescribed: float, p_prescri
     def update(i):
         acc = ti.Vector([0.0] * 8, dt=real)
         grid.for_each_neighbour(i, pair, acc)
-        conv = ti.Vector([acc[5], acc[6]]) / ti.max(acc[7], 1e-30)
+        conv = ti.Vector([acc[2] + acc[5], acc[3] + acc[6]]) / ti.max(acc[0] + acc[7], 1e-30)
         po, tho, uo = ti.cast(p_prescribed, real), ti.cast(theta_prescribed, real), conv
         if acc[0] > 0:
             po = 2.0 * p_prescribed - acc[1] / acc[0]
@@ -109,34 +106,27 @@ class BufferPool:
         self.overflow = ti.field(ti.i32, ())  # spawns refused because the pool was full
         # fluid mass: [in at the inlet, back out through the inlet, out at the outlet, back in]
         self.flux = ti.field(ti.f64, 4)
-        self.created = ti.field(ti.i64, ())
-        self.removed = ti.field(ti.i64, ())
         self._dead = ti.field(ti.i32, capacity)
         self._holes = ti.field(ti.i32, capacity)
         self._movers = ti.field(ti.i32, capacity)
         self._tally = ti.field(ti.i32, 3)  # dead, holes, movers
-        self._transfer = self._make_transfer(capacity, length, width, -0.5 * dp)
         # per step (ring of SAMPLES rows): Σu_x, count of each phase within κh of the inlet,
         # Σp, count of the fluid within κh of the outlet
         self.samples = ti.field(ti.f64, (self.SAMPLES, 6))
-        self._sample = self._make_sample(length, support)
+        self._transfer = self._make_transfer(capacity, length, width, -0.5 * dp, support)
 
     def reset(self, n: int) -> None:
         self.count[None] = n
         self.next_id[None] = n
         self.overflow[None] = 0
-        self.created[None] = 0
-        self.removed[None] = 0
         self.flux.fill(0.0)
         self.samples.fill(0.0)
 
     def transfer(self, n: int, step: int) -> int:
         """Apply the buffer transitions to particles 0..n-1 and sample the boundary check at
         this step; returns the new live count."""
-        self._transfer(n)
-        count = int(self.count[None])
-        self._sample(count, step % self.SAMPLES)
-        return count
+        self._transfer(n, step % self.SAMPLES)
+        return int(self.count[None])
 
     def boundary_means(self) -> tuple[float, float, float]:
         """Mean u_x of each phase (fluid, second fluid) within κh of the inlet and mean p within
@@ -146,46 +136,24 @@ class BufferPool:
             return tuple(float(total[k] / total[k + 1]) if total[k + 1] else float("nan")
                          for k in (0, 2, 4))
 
-    def _make_sample(self, length, support):
-        x, u, p, kind, phase = self.state.x, self.state.u, self.state.p, self.state.kind, \
-            self.state.phase
-        samples = self.samples
-        outlet_from = length - support
-
-        @ti.kernel
-        def sample(n: ti.i32, slot: ti.i32):
-            for k in range(6):
-                samples[slot, k] = 0.0
-            for i in range(n):
-                if kind[i] == FLUID:
-                    xi = x[i][0]
-                    if xi < support:
-                        column = 2 * phase[i]
-                        samples[slot, column] += ti.cast(u[i][0], ti.f64)
-                        samples[slot, column + 1] += 1.0
-                    elif xi > outlet_from:
-                        samples[slot, 4] += ti.cast(p[i], ti.f64)
-                        samples[slot, 5] += 1.0
-
-        return sample
-
     def mass_crossed(self) -> tuple[float, float]:
         """(net fluid mass in through the inlet, net fluid mass out through the outlet)."""
         f = self.flux.to_numpy()
         return float(f[0] - f[1]), float(f[2] - f[3])
 
-    def _make_transfer(self, capacity, length, width, inlet_exit):
+    def _make_transfer(self, capacity, length, width, inlet_exit, support):
         st = self.state
         x, u, v_half, kind, m, pid, wall_u = st.x, st.u, st.v_half, st.kind, st.m, st.pid, \
             st.wall_u
+        p, phase = st.p, st.phase
         copy = st.copy_particle
         count, next_id, overflow, flux = self.count, self.next_id, self.overflow, self.flux
-        created, removed = self.created, self.removed
         dead, holes, movers, tally = self._dead, self._holes, self._movers, self._tally
-        end = length + width
+        samples = self.samples
+        end, outlet_from = length + width, length - support
 
         @ti.kernel
-        def transfer(n: ti.i32):
+        def transfer(n: ti.i32, slot: ti.i32):
             count[None] = n
             for k in range(3):
                 tally[k] = 0
@@ -199,7 +167,6 @@ class BufferPool:
                             copy(i, j)
                             x[j][0] = xi - width
                             pid[j] = ti.atomic_add(next_id[None], 1)
-                            created[None] += 1
                         else:
                             overflow[None] += 1
                         kind[i] = FLUID
@@ -237,7 +204,18 @@ class BufferPool:
             for k in range(tally[1]):
                 copy(movers[k], holes[k])
             for _ in range(1):
-                removed[None] += tally[0]
                 count[None] -= tally[0]
+            for k in range(6):  # the boundary check of this step
+                samples[slot, k] = 0.0
+            for i in range(count[None]):
+                if kind[i] == FLUID:
+                    xi = x[i][0]
+                    if xi < support:
+                        column = 2 * phase[i]
+                        samples[slot, column] += ti.cast(u[i][0], ti.f64)
+                        samples[slot, column + 1] += 1.0
+                    elif xi > outlet_from:
+                        samples[slot, 4] += ti.cast(p[i], ti.f64)
+                        samples[slot, 5] += 1.0
 
         return transfer

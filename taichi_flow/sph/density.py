@@ -1,5 +1,6 @@
 """Number density, density and the Tait equation of state (thesis eq. 2.7.3, 4.2.1)."""
 
+import numpy as np
 import taichi as ti
 
 
@@ -25,6 +26,12 @@ def make_eos(B: float, rho0: float, gamma: float, p0: float, clamp: bool = False
         return rho0 * ti.max((p - p0) * inv_B + 1.0, 1e-6) ** inv_gamma
 
     return pressure, density
+
+
+def tait_density(rho0: float, B: float, gamma: float, gauge: float) -> float:
+    """The inverse of eq. 4.2.1 on the host: ρ at gauge pressure p − p0 (arrays allowed; the
+    same floor as the kernel's inverse)."""
+    return rho0 * np.maximum(gauge / B + 1.0, 1e-6) ** (1.0 / gamma)
 
 
 def make_number_density(grid, W, real):

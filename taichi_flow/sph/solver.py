@@ -29,7 +29,7 @@ from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
 from .buffers import BufferPool, make_buffer_motion, make_outlet_update
 from .corrections import make_gradient_correction
-from .density import make_eos, make_number_density
+from .density import make_eos, make_number_density, tait_density
 from .integrator import make_leapfrog
 from .kernels import make_kernel
 from .momentum import make_accelerations
@@ -162,24 +162,26 @@ class SPHSolver:
             width = setup.wall_layers * setup.dp
             self.pool = BufferPool(st, lengths[0], width, setup.dp, setup.support)
             self.outlet_pressure = setup.p0 + b.right.pressure  # p^p, absolute
-            rho_out = setup.rho0 * max((self.outlet_pressure - setup.p0) / setup.B + 1.0,
-                                       1e-6) ** (1.0 / setup.gamma)  # inverse EOS of p^p
-            theta_out = rho_out / setup.mass
+            theta_out = tait_density(setup.rho0, setup.B, setup.gamma,
+                                     b.right.pressure) / setup.mass  # Θ^p of p^p
             outlet_update = make_outlet_update(st, grid, W, setup, theta_out,
                                                self.outlet_pressure, real)
             buffer_motion = make_buffer_motion(st, lengths[1])
 
+        boundary_update = wall_update  # walls, and inlet particles (no-slip ghost form)
+        if open_channel:
+            @ti.func
+            def boundary_update(i):
+                if kind[i] == OUTLET:
+                    outlet_update(i)
+                else:
+                    wall_update(i)
+
         @ti.func
         def wall_loop(n):
             for i in range(n):
-                if ti.static(open_channel):
-                    if kind[i] == OUTLET:
-                        outlet_update(i)
-                    elif kind[i] != FLUID:
-                        wall_update(i)
-                else:
-                    if kind[i] != FLUID:
-                        wall_update(i)
+                if kind[i] != FLUID:
+                    boundary_update(i)
 
         capillary = make_capillary_tensor(st, grid, F, setup.sigma, has_wetting, real) \
             if has_tension else None
@@ -295,7 +297,7 @@ class SPHSolver:
             # hydrostatic start under gravity: p = p0 + ρ0 |g| (y_surface − y), by the inverse EOS
             y_top = case.fluid_region[1][1] if case.fluid_region else case.domain.size[1]
             ph = setup.rho0 * -gravity[1] * np.clip(y_top - layout.positions[:, 1], 0, None)
-            rho = setup.rho0 * (ph / setup.B + 1.0) ** (1.0 / setup.gamma)
+            rho = tait_density(setup.rho0, setup.B, setup.gamma, ph)
         self.state.load(x=layout.positions, u=u0, v_half=u0, kind=layout.kind,
                         wall_u=wall_u, wall_n=layout.wall_normal,
                         m=mass, rho=rho * mass / setup.mass, theta=rho / setup.mass,
