@@ -44,11 +44,13 @@ def main() -> None:
                              [f"boundaries.bottom.contact_angle={theta}", "output.frames=false",
                               "output.vtk=false", *args.set])
             s = run(case, Path(tmp) / f"a{theta:g}", progress=False).summary
-            got = s["metrics"]["contact_angle_deg"]
-            rows.append((theta, got, s["wall_time_s"],
+            got, drift = (s["metrics"][k] for k in ("contact_angle_deg",
+                                                     "contact_angle_drift_deg"))
+            rows.append((theta, got, drift, s["wall_time_s"],
                          s["mlups"] if args.method == "lbm" else s["particle_steps_per_s"]))
             print(f"θ = {theta:6.1f}°  observed {got:7.2f}°  error {got - theta:+6.2f}°  "
-                  f"wall {s['wall_time_s']:.1f} s", flush=True)
+                  f"drift over the last quarter {drift or 0:+.2f}°  wall {s['wall_time_s']:.1f} s",
+                  flush=True)
     x, y = np.array([r[0] for r in rows]), np.array([r[1] for r in rows])
     slope, intercept = np.polyfit(x, y, 1)
     r2 = 1 - ((y - (slope * x + intercept)) ** 2).sum() / ((y - y.mean()) ** 2).sum()
@@ -56,7 +58,7 @@ def main() -> None:
     print(f"linear fit: observed = {slope:.4f} θ + {intercept:.3f}°, R² = {r2:.5f}; "
           f"mean |error| = {mae:.2f}°")
     model = {"lbm": "LBM, colour gradient, wetting per case", "sph": "SPH, three-phase CSF-Π, "
-             "σ^{s,second} = σ cos θ"}[args.method]
+             "σ^{s,second} − σ^{s,fluid} = σ cos θ"}[args.method]
     speed = "MLUPS" if args.method == "lbm" else "particle-steps/s"
     lines = [f"# Contact angle ({model}): observed vs prescribed\n",
              f"- date {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, command "
@@ -69,10 +71,13 @@ def main() -> None:
              "the particle phase on a grid of one spacing).",
              f"- linear fit observed = {slope:.4f} θ + {intercept:.3f}°, **R² = {r2:.5f}**, "
              f"**mean |error| = {mae:.2f}°** (issue 4: R² ≥ 0.99, ≤ 3°; issue 5: R² ≥ 0.99, "
-             "≤ 5°; thesis R² ≥ 0.99)", "",
-             f"| prescribed θ [°] | observed θ [°] | error [°] | wall [s] | {speed} |",
-             "|---|---|---|---|---|"]
-    lines += [f"| {a:g} | {b:.2f} | {b - a:+.2f} | {w:.1f} | {m:.3g} |" for a, b, w, m in rows]
+             "≤ 5°; thesis R² ≥ 0.99)",
+             "- drift: change of the observed angle over the last quarter of the run (how far "
+             "from steady the droplet still is)", "",
+             f"| prescribed θ [°] | observed θ [°] | error [°] | drift [°] | wall [s] | {speed} |",
+             "|---|---|---|---|---|---|"]
+    lines += [f"| {a:g} | {b:.2f} | {b - a:+.2f} | {d or 0:+.2f} | {w:.1f} | {m:.3g} |"
+              for a, b, d, w, m in rows]
     stem = RESULTS / f"contact-angle-{args.method}{args.suffix}"
     stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
     stem.with_suffix(".json").write_text(json.dumps(

@@ -112,12 +112,24 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
     if case.analysis.contact_angle is not None:
         metrics.update(contact_angle_from_droplet(snapshot, case.analysis.contact_angle.wall,
                                                   case.domain.size))
+        metrics["contact_angle_drift_deg"] = contact_angle_drift(history)
     if case.analysis.dam_break is not None:
         metrics.update(dam_break_errors(case, history))
     if case.method == "sph":
         metrics["particle_steps_per_s"] = rate
         metrics["mean_neighbours"] = history[-1].get("mean_neighbours") if history else None
     return metrics
+
+
+def contact_angle_drift(history: list[dict]) -> float | None:
+    """Change of the droplet angle over the last quarter of the run (the output nearest 3/4 of
+    the time to the last one): how far from its steady state the measured angle still is."""
+    rows = [h for h in history if h.get("contact_angle_deg") is not None]
+    earlier = [h for h in rows if h["time"] < rows[-1]["time"]] if rows else []
+    if not earlier:
+        return None
+    earlier = min(earlier, key=lambda h: abs(h["time"] - 0.75 * rows[-1]["time"]))
+    return rows[-1]["contact_angle_deg"] - earlier["contact_angle_deg"]
 
 
 def dam_break_errors(case, history: list[dict]) -> dict:
@@ -315,7 +327,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         (SLUG_COLUMNS if case.analysis.slugs else []) + \
         (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else []) + \
         (["capillary_height_gap", "capillary_height_outer"] if case.analysis.capillary_rise
-         else []) + list(getattr(solver, "series_columns", [])) + \
+         else []) + (["contact_angle_deg"] if case.analysis.contact_angle else []) + \
+        list(getattr(solver, "series_columns", [])) + \
         [f"control_{name}" for name in solver.controls]
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
         else None
@@ -340,6 +353,11 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             rise = capillary_rise_errors(snap, case)
             extra.update({k: rise[k] for k in ("capillary_height_gap",
                                                "capillary_height_outer")})
+        if case.analysis.contact_angle is not None:
+            extra["contact_angle_deg"] = contact_angle_from_droplet(
+                snap, case.analysis.contact_angle.wall, case.domain.size)["contact_angle_deg"] \
+                if snap["time"] > 0 else None
+            diag.update(extra)
         controls = {f"control_{c.name}": c.value for c in solver.controls.values()}
         series.append({**diag, **extra, **controls, "steady_change": steady_change})
         if case.analysis.ghia is not None and case.analysis.average_last > 0 and \
