@@ -86,6 +86,12 @@ class Solid(Strict):
 
     lower: Vector
     upper: Vector
+    interface_disturbance: InterfaceDisturbance | None = Field(None, description=(
+        "two-phase velocity inlet: the second_fluid_span edges move by a random signal, the "
+        "inlet disturbance that seeds interfacial waves"))
+    backflow: Literal["allow", "block"] = Field("allow", description=(
+        "pressure side: 'block' closes a node to inflow while its normal velocity points into "
+        "the domain (stops a leaving bubble from drawing the outlet back in)"))
     contact_angle: float | None = Field(None, gt=0, lt=180, description=(
         "degrees, measured through `fluid`; default 90 (neutral)"))
 
@@ -103,6 +109,23 @@ class SecondFluid(Fluid):
     regions: list[Region] = Field(min_length=1)
 
 
+class InterfaceDisturbance(Strict):
+    """Inlet interface moved by a band-limited random signal (geometry/disturbance.py)."""
+
+    amplitude: float = Field(gt=0, description="RMS displacement of the span edges [m]")
+    band: tuple[float, float] = Field((0.25, 4.0), description="[f0, f1] in Hz, 0 < f0 < f1")
+    modes: int = Field(16, ge=1, le=1024, description="sinusoids evenly spaced over the band")
+    seed: int = Field(0, ge=0, description="random phases")
+
+    @model_validator(mode="after")
+    def _band(self):
+        f0, f1 = self.band
+        if not 0 < f0 < f1:
+            raise ValueError(f"interface_disturbance.band: {list(self.band)} Hz — need "
+                             "0 < f0 < f1")
+        return self
+
+
 class Boundary(Strict):
     type: Literal["wall", "periodic", "velocity", "pressure", "open"]
     velocity: Vector | None = None  # wall: tangential wall speed; velocity: imposed u (m/s)
@@ -112,6 +135,12 @@ class Boundary(Strict):
     second_fluid_span: tuple[float, float] | None = Field(None, description=(
         "two-phase velocity inlet: [s0, s1] in m along the side carrying second_fluid (the "
         "rest carries fluid at `velocity`)"))
+    interface_disturbance: InterfaceDisturbance | None = Field(None, description=(
+        "two-phase velocity inlet: the second_fluid_span edges move by a random signal, the "
+        "inlet disturbance that seeds interfacial waves"))
+    backflow: Literal["allow", "block"] = Field("allow", description=(
+        "pressure side: 'block' closes a node to inflow while its normal velocity points into "
+        "the domain (stops a leaving bubble from drawing the outlet back in)"))
     contact_angle: float | None = Field(None, gt=0, lt=180, description=(
         "wall: static contact angle in degrees, measured through `fluid` (two-phase); "
         "default 90 (neutral)"))
@@ -144,6 +173,11 @@ class Boundaries(Strict):
                     bc.type != "velocity":
                 raise ValueError(f"boundaries.{side}: second_fluid_span/velocity only with "
                                  "type 'velocity'")
+            if bc.interface_disturbance is not None and bc.second_fluid_span is None:
+                raise ValueError(f"boundaries.{side}.interface_disturbance: needs "
+                                 "second_fluid_span (a two-phase velocity inlet)")
+            if bc.backflow != "allow" and bc.type != "pressure":
+                raise ValueError(f"boundaries.{side}.backflow: only with type 'pressure'")
             if bc.slip and bc.type != "wall":
                 raise ValueError(f"boundaries.{side}.slip: only allowed with type 'wall'")
             if bc.slip and bc.velocity is not None:

@@ -32,6 +32,7 @@ class SideSpec:
     velocity: tuple = (0.0, 0.0)  # lattice units (wall speed or imposed velocity)
     density: float = 1.0  # lattice density imposed by a pressure side
     fullway: bool = False  # wall realised by a layer of solid nodes
+    block_backflow: bool = False  # pressure side closed to inflow (u_n = 0 while u_n > 0)
 
 
 def wall_term(i: int, velocity: tuple) -> float:
@@ -131,7 +132,8 @@ def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, re
         unknowns are the populations with e·n > 0: f_a = f_opp(a) + (2/3) ρ u_n for the axial one
         and f_d = f_opp(d) − ½ (e_d·t)(f_{+t} − f_{−t}) + (1/6) ρ u_n + ½ (e_d·t) ρ u_t for the
         diagonals. A velocity side knows u and solves ρ = K/(1 − u_n); a pressure side knows ρ
-        (u_t = 0) and solves u_n = 1 − K/ρ; K = Σ_{e·n=0} f + 2 Σ_{e·n<0} f.
+        (u_t = 0) and solves u_n = 1 − K/ρ; K = Σ_{e·n=0} f + 2 Σ_{e·n<0} f. With backflow
+        blocked, a node where that u_n > 0 (inflow) is closed instead: u_n = 0, ρ = K.
         """
         spec = sides[side]
         nx_, ny_ = {"left": (1, 0), "right": (-1, 0), "bottom": (0, 1), "top": (0, -1)}[side]
@@ -164,7 +166,11 @@ def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, re
             if ti.static(velocity_side):
                 f = close(f, known / (1.0 - u_n), u_n, u_t)
             else:
-                f = close(f, spec.density, 1.0 - known / spec.density, 0.0)
+                rho, un = spec.density, 1.0 - known / spec.density
+                if ti.static(spec.block_backflow):  # inward u_n > 0: inflow
+                    if un > 0.0:
+                        rho, un = known, 0.0
+                f = close(f, rho, un, 0.0)
             return f
 
         return zou_he

@@ -61,7 +61,8 @@ class LBMSolver:
             vel = tuple(u.velocity_to_lattice(v) for v in (bc.velocity or (0.0, 0.0)))
             dens = u.pressure_to_lattice_density(bc.pressure) if bc.pressure is not None else 1.0
             sides[name] = SideSpec(kind=bc.type, velocity=vel, density=dens,
-                                   fullway=bc.type == "wall" and case.lbm.bounce_back == "fullway")
+                                   fullway=bc.type == "wall" and case.lbm.bounce_back == "fullway",
+                                   block_backflow=bc.backflow == "block")
         self.sides = sides
         pad = {s: int(sides[s].fullway) for s in SIDES}
         self.offset = (pad["left"], pad["bottom"])

@@ -46,6 +46,7 @@ from ..controls import (
     inlet_scale_control,
     update_control,
 )
+from ..geometry.disturbance import InterfaceDisturbance
 from ..geometry.regions import second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -68,8 +69,10 @@ warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "_inde
 
 
 def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.ndarray:
-    """(u_x, u_y, red mass fraction) in lattice units on the nodes of velocity sides."""
-    data = np.zeros((NXP, NYP, 3))
+    """(u_x, u_y, red mass fraction, u_x, u_y of the second fluid) in lattice units on the nodes
+    of velocity sides; the first three follow the inlet phase map (unused on a disturbed side,
+    whose phase map is evaluated in the kernel), the last two are the second fluid's velocity."""
+    data = np.zeros((NXP, NYP, 5))
     for side in SIDES:
         bc = getattr(case.boundaries, side)
         if bc.type != "velocity":
@@ -85,7 +88,10 @@ def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.n
                              (bc.second_fluid_velocity or bc.velocity)])
         red = ~second if setup.red_is_fluid else second
         values = np.where(second[:, None], u_second[None, :], u_first[None, :])
-        values = np.column_stack([values, red.astype(float)])
+        if bc.interface_disturbance is not None:
+            values = np.broadcast_to(u_first, (count, 2))
+        values = np.column_stack([values, red.astype(float),
+                                  np.broadcast_to(u_second, (count, 2))])
         fixed = {"left": 1, "right": nx, "bottom": 1, "top": ny}[side]
         idx = np.arange(1, count + 1)
         if along_x:
@@ -103,7 +109,7 @@ def side_crossing(side: str) -> tuple[list[int], list[int]]:
 
 
 def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data,
-                hermite: bool):
+                hermite: bool, span=None):
     """(on_side(x, y), close(fr, fb, x, y)) for one velocity or pressure side.
 
     Zou & He on the colour-blind populations with inward normal n and tangent t (thesis eqs.
@@ -111,6 +117,11 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
     moved from the axial to the two diagonal unknowns, then all nine populations split by the
     mass fraction Y (spec A15): from the inlet phase map on a velocity side; on a pressure side
     from the known populations, with ρ_k = X_k p_out / c_sk² so that p = p_out exactly.
+    A disturbed inlet (``span``: 0-d field of the second fluid's [s0, s1] in lattice units)
+    takes each node's second-fluid volume fraction as the overlap of its cell with the span, and
+    mixes the two phases' velocities by it. A pressure side with ``backflow: block`` closes a
+    node whose normal velocity would point into the domain (u_n > 0): u_n = 0, ρ from the known
+    populations (a wall for that instant; p then differs from p_out at that node).
     """
     bc = getattr(boundaries, side)
     n = _NORMAL[side]
@@ -129,6 +140,16 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
                                bc.pressure / (units.rho0 * units.velocity_scale**2))
     fixed = {"left": 1, "right": nx, "bottom": 1, "top": ny}[side]
     axis_x = side in ("left", "right")
+    disturbed = velocity and span is not None
+    block = bc.backflow == "block"
+    red_is_fluid = setup.red_is_fluid
+
+    @ti.func
+    def second_fraction(x, y):
+        """Overlap of the node's cell [s − ½, s + ½] with the second fluid's span."""
+        s = ti.cast(y if ti.static(axis_x) else x, span.dtype) - 0.5
+        lo, hi = span[None][0], span[None][1]
+        return ti.max(ti.min(s + 0.5, hi) - ti.max(s - 0.5, lo), 0.0)
 
     @ti.func
     def on_side(x, y):
@@ -145,9 +166,14 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
         rho, un, ut, yr = 1.0, 0.0, 0.0, 1.0
         if ti.static(velocity):
             d = open_data[x, y]
-            un = d[0] * n[0] + d[1] * n[1]
-            ut = d[0] * t[0] + d[1] * t[1]
-            yr = d[2]
+            ux, uy, yr = d[0], d[1], d[2]
+            if ti.static(disturbed):
+                c = second_fraction(x, y)
+                ux, uy = (1.0 - c) * d[0] + c * d[3], (1.0 - c) * d[1] + c * d[4]
+                xr = 1.0 - c if ti.static(red_is_fluid) else c
+                yr = xr * rho_r0 / (xr * rho_r0 + (1.0 - xr) * rho_b0)
+            un = ux * n[0] + uy * n[1]
+            ut = ux * t[0] + uy * t[1]
             rho = known / (1.0 - un)
         else:
             kr, kt = 0.0, 0.0
@@ -161,6 +187,9 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
             rho = rr + rb
             yr = rr / rho
             un = 1.0 - known / rho
+            if ti.static(block):  # u_n along the inward normal: > 0 is inflow
+                if un > 0.0:
+                    un, rho = 0.0, known
         h = 0.0
         if ti.static(hermite):
             h = (yr * cs2_r + (1.0 - yr) * cs2_b - 1.0 / 3.0) * rho * un
@@ -393,15 +422,23 @@ class ColourGradientSolver:
         open_sides = self.open_sides = [
             side for side in SIDES
             if getattr(case.boundaries, side).type in ("velocity", "pressure")]
+        # disturbed inlets: side -> (0-d field of the span in lattice units, its signal)
+        self._disturbed = {
+            side: (ti.Vector.field(2, real, shape=()),
+                   InterfaceDisturbance(bc.interface_disturbance, bc.second_fluid_span,
+                                        case.domain.size[1 if side in ("left", "right") else 0]))
+            for side in SIDES for bc in [getattr(case.boundaries, side)]
+            if bc.type == "velocity" and bc.interface_disturbance is not None}
         if open_sides:
-            self.open_data = ti.Vector.field(3, real, shape=(NXP, NYP))
+            self.open_data = ti.Vector.field(5, real, shape=(NXP, NYP))
             # mass carried across each open side since the start: [in, out] (lattice units)
             self.open_flux = ti.field(ti.f64, shape=(len(open_sides), 2))
         open_flux = self.open_flux if open_sides else None
         crossing = [side_crossing(side) for side in open_sides]
         open_data = self.open_data if open_sides else None
         closures = [make_zou_he(side, case.boundaries, setup, self.units, nx, ny, open_data,
-                                hermite) for side in open_sides]
+                                hermite, self._disturbed.get(side, (None,))[0])
+                    for side in open_sides]
 
         @ti.func
         def closed(fr, fb, x, y):
@@ -622,6 +659,7 @@ class ColourGradientSolver:
         self._initialise(self.f[0][self._cur], self.f[1][self._cur], as_real(x_red * rho_r0),
                          as_real((1.0 - x_red) * rho_b0), as_real(ux0), as_real(uy0))
         self.steps, self.time = 0, 0.0
+        self._move_inlet_spans()
         self._update_moments()
         self._fields_cache = None
 
@@ -633,7 +671,7 @@ class ColourGradientSolver:
             self._live_gravity[None] = [self.units.acceleration_to_lattice(a) for a in acc]
         else:  # inlet_scale: both phases' inlet velocities, the inlet phase map kept
             data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny)
-            data[..., :2] *= control.value
+            data[..., (0, 1, 3, 4)] *= control.value
             self.open_data.from_numpy(data.astype(self.np_real))
 
     def _pair(self, which: int):
@@ -651,9 +689,16 @@ class ColourGradientSolver:
         for _ in range(n):
             self._collide(*self._pair(self._cur), *self._pair(1 - self._cur))
             self._cur = 1 - self._cur
+            self.steps += 1
+            self._move_inlet_spans()
             self._moments(*self._pair(self._cur))
-        self.steps += n
         self.time = self.steps * self.dt
+
+    def _move_inlet_spans(self) -> None:
+        """Disturbed inlets: the span at t = steps Δt, used by the closures of the moments
+        (with the inflow bookkeeping) and of the next collision, which pull the same step."""
+        for span, signal in self._disturbed.values():
+            span[None] = [s / self.units.dx for s in signal.span_at(self.steps * self.dt)]
 
     def populations(self) -> tuple[np.ndarray, np.ndarray]:
         """Post-collision (red, blue) populations of the fluid nodes, shape (9, nx, ny)."""

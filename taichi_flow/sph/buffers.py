@@ -14,7 +14,9 @@ Buffers of ``layers`` columns (≥ κh) sit left of x = 0 (inlet, kind INLET) an
   (eqs. 4.2.12–4.2.15), the means over its fluid neighbours.
 * Both keep their own phase, mass and viscosity (extrapolated from the fluid they came from or
   the inlet's phase map) and compute their colour normal and Π themselves (thesis: "explicitly
-  inside the buffers").
+  inside the buffers"). With an interface disturbance the inlet's phase map moves: a new inlet
+  particle takes the phase, mass and velocity of the span at its creation (one buffer width
+  upstream of x = 0, so the map reaches the fluid width/u^p later).
 
 Each step ends with :meth:`BufferPool.transfer` (one kernel): an inlet particle that crossed
 x = 0 becomes fluid and a copy of it, moved back by the buffer width, takes its place (the inlet
@@ -34,8 +36,11 @@ from ..geometry import FLUID, INLET, OUTLET
 
 
 def make_outlet_update(state, grid, W, setup, theta_prescribed: float, p_prescribed: float,
-                       real):
-    """``update(o)`` for an outlet particle: its pair-term p, Θ, ρ, u and, in state.a, u^conv."""
+                       real, block_backflow: bool = False):
+    """``update(o)`` for an outlet particle: its pair-term p, Θ, ρ, u and, in state.a, u^conv.
+
+    With ``block_backflow`` the x components of u^conv and u_o are kept ≥ 0: the outlet never
+    moves back into the domain (``backflow: block``)."""
     u, p, theta, vol, rho, kind, m = state.u, state.p, state.theta, state.vol, state.rho, \
         state.kind, state.m
     wall_u, a = state.wall_u, state.a
@@ -65,6 +70,9 @@ def make_outlet_update(state, grid, W, setup, theta_prescribed: float, p_prescri
             po = 2.0 * p_prescribed - acc[1] / acc[0]
             tho = ti.max(2.0 * theta_prescribed - acc[4] / acc[0], 0.5 * theta_prescribed)
             uo = ti.Vector([acc[2], -acc[3]]) / acc[0]
+        if ti.static(block_backflow):
+            conv[0] = ti.max(conv[0], 0.0)
+            uo[0] = ti.max(uo[0], 0.0)
         p[i] = po
         theta[i] = tho
         vol[i] = 1.0 / tho
@@ -98,8 +106,12 @@ class BufferPool:
 
     SAMPLES = 10  # time steps in the thesis' "normalized average" (§4.2)
 
-    def __init__(self, state, length: float, width: float, dp: float, support: float):
+    def __init__(self, state, length: float, width: float, dp: float, support: float,
+                 inlet_phases=None):
+        """``inlet_phases``: (mass per phase, inlet velocity per phase) for a disturbed inlet,
+        whose new particles take their phase from the span passed to :meth:`transfer`."""
         self.state = state
+        self.inlet_phases = inlet_phases
         capacity = state.capacity
         self.count = ti.field(ti.i32, ())  # live particles after the last transfer
         self.next_id = ti.field(ti.i32, ())
@@ -122,10 +134,11 @@ class BufferPool:
         self.flux.fill(0.0)
         self.samples.fill(0.0)
 
-    def transfer(self, n: int, step: int) -> int:
+    def transfer(self, n: int, step: int, span: tuple[float, float] = (0.0, 0.0)) -> int:
         """Apply the buffer transitions to particles 0..n-1 and sample the boundary check at
-        this step; returns the new live count."""
-        self._transfer(n, step % self.SAMPLES)
+        this step; returns the new live count. ``span``: the second fluid's inlet span now (a
+        disturbed inlet only)."""
+        self._transfer(n, step % self.SAMPLES, span[0], span[1])
         return int(self.count[None])
 
     def boundary_means(self) -> tuple[float, float, float]:
@@ -151,9 +164,14 @@ class BufferPool:
         dead, holes, movers, tally = self._dead, self._holes, self._movers, self._tally
         samples = self.samples
         end, outlet_from = length + width, length - support
+        disturbed = self.inlet_phases is not None
+        if disturbed:
+            (m0, m1), (u0, u1) = self.inlet_phases
+            u_first, u_second = ti.Vector(u0), ti.Vector(u1)
+            rho_field, theta = st.rho, st.theta
 
         @ti.kernel
-        def transfer(n: ti.i32, slot: ti.i32):
+        def transfer(n: ti.i32, slot: ti.i32, s0: ti.f64, s1: ti.f64):
             count[None] = n
             for k in range(3):
                 tally[k] = 0
@@ -167,6 +185,16 @@ class BufferPool:
                             copy(i, j)
                             x[j][0] = xi - width
                             pid[j] = ti.atomic_add(next_id[None], 1)
+                            if ti.static(disturbed):  # the inlet phase map of this instant
+                                yj = x[j][1]
+                                second = yj >= s0 and yj < s1
+                                phase[j] = ti.select(second, 1, 0)
+                                m[j] = ti.select(second, m1, m0)
+                                rho_field[j] = m[j] * theta[j]
+                                if second:
+                                    wall_u[j] = u_second
+                                else:
+                                    wall_u[j] = u_first
                         else:
                             overflow[None] += 1
                         kind[i] = FLUID

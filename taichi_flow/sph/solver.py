@@ -25,6 +25,7 @@ from ..controls import (
     wall_speed_control,
 )
 from ..geometry import FLUID, INLET, OUTLET, box_particles
+from ..geometry.disturbance import InterfaceDisturbance
 from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
 from .buffers import BufferPool, make_buffer_motion, make_outlet_update
@@ -158,14 +159,22 @@ class SPHSolver:
 
         open_channel = self.open_channel
         self.pool, outlet_update, buffer_motion = None, None, None
+        self.disturbance = None
         if open_channel:
             width = setup.wall_layers * setup.dp
-            self.pool = BufferPool(st, lengths[0], width, setup.dp, setup.support)
+            left = b.left
+            self.disturbance = None if left.interface_disturbance is None else \
+                InterfaceDisturbance(left.interface_disturbance, left.second_fluid_span,
+                                     lengths[1])
+            inlet_phases = None if self.disturbance is None else (
+                setup.mass_phase, (left.velocity, left.second_fluid_velocity or left.velocity))
+            self.pool = BufferPool(st, lengths[0], width, setup.dp, setup.support, inlet_phases)
             self.outlet_pressure = setup.p0 + b.right.pressure  # p^p, absolute
             theta_out = tait_density(setup.rho0, setup.B, setup.gamma,
                                      b.right.pressure) / setup.mass  # Θ^p of p^p
             outlet_update = make_outlet_update(st, grid, W, setup, theta_out,
-                                               self.outlet_pressure, real)
+                                               self.outlet_pressure, real,
+                                               b.right.backflow == "block")
             buffer_motion = make_buffer_motion(st, lengths[1])
 
         boundary_update = wall_update  # walls, and inlet particles (no-slip ghost form)
@@ -337,7 +346,9 @@ class SPHSolver:
             damping = relax if self.steps * self.dt < settle else 1.0
             self._advance(self.state.n, self.dt, int(self.steps == 0), damping)
             if self.pool is not None:
-                self.state.n = self.pool.transfer(self.state.n, self.steps)
+                span = (0.0, 0.0) if self.disturbance is None else \
+                    self.disturbance.span_at((self.steps + 1) * self.dt)
+                self.state.n = self.pool.transfer(self.state.n, self.steps, span)
             self.steps += 1
         self.time = self.steps * self.dt
         self._host_cache = None

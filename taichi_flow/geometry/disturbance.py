@@ -1,0 +1,36 @@
+"""Inlet interface disturbance: the second_fluid_span of a velocity inlet moved in time.
+
+Experiments never feed a pipe a perfectly flat interface, and a convectively unstable stratified
+flow only shows its waves (and their growth into slugs) within the pipe length if something seeds
+them. The span edges are displaced by
+
+    δ(t) = A √(2/N) Σ_k sin(2π f_k t + φ_k),    f_k evenly spaced over [f0, f1], φ_k ~ U(0, 2π),
+
+a band-limited signal of RMS A (over times long against 1/f0) with phases from ``seed``, the
+same for both methods. Edges at the side's ends stay there (the span is clipped to the side).
+"""
+
+import numpy as np
+
+
+class InterfaceDisturbance:
+    """δ(t) of a case's ``interface_disturbance`` block and the displaced span."""
+
+    def __init__(self, spec, span: tuple[float, float], side_length: float):
+        self.amplitude = spec.amplitude
+        self.frequencies = np.linspace(*spec.band, spec.modes)
+        self.phases = np.random.default_rng(spec.seed).uniform(0.0, 2.0 * np.pi, spec.modes)
+        self.span, self.side_length = span, side_length
+
+    def offset(self, t: float) -> float:
+        """δ(t) in m."""
+        waves = np.sin(2.0 * np.pi * self.frequencies * t + self.phases)
+        return float(self.amplitude * np.sqrt(2.0 / len(waves)) * waves.sum())
+
+    def span_at(self, t: float) -> tuple[float, float]:
+        """The span [s0, s1] at time t; an edge on the side's end (0 or its length) stays."""
+        d = self.offset(t)
+        s0, s1 = self.span
+        moved = [s if s <= 0.0 or s >= self.side_length else
+                 min(max(s + d, 0.0), self.side_length) for s in (s0, s1)]
+        return moved[0], moved[1]
