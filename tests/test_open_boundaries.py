@@ -114,7 +114,7 @@ def test_single_phase_lbm_pressure_side_closed_to_backflow(backflow):
         assert outlet.mean() < -1e-4
 
 
-def test_sph_disturbed_inlet_gives_new_particles_the_phase_of_the_moving_span():
+def test_sph_disturbed_inlet_buffer_follows_the_moving_span_row_by_row():
     from taichi_flow.sph.solver import SPHSolver
 
     backend.init(arch="cpu", precision="f64")
@@ -143,12 +143,9 @@ def test_sph_disturbed_inlet_gives_new_particles_the_phase_of_the_moving_span():
         masses = np.asarray(solver.setup.mass_phase)
         np.testing.assert_allclose(m, masses[phase])
         np.testing.assert_allclose(wall_u[inlet, 0], np.where(phase[inlet] == 1, 1.2, 1.0))
-        # the particles created last (back column of the buffer) follow the span of now
-        newest = inlet & (x[:, 0] < x[inlet, 0].min() + 0.5 * solver.setup.dp)
+        # the whole buffer follows the span of now, row by row
         lo, _ = solver.disturbance.span_at(solver.time)
-        clear = newest & (np.abs(x[:, 1] - lo) > 0.5 * solver.setup.dp)
-        assert clear.sum() >= 5
-        np.testing.assert_array_equal(phase[clear], (x[clear, 1] >= lo).astype(int))
+        np.testing.assert_array_equal(phase[inlet], (x[inlet, 1] >= lo).astype(int))
         moved += int(((phase[inlet] == 1) != (x[inlet, 1] >= 0.1)).sum())
     assert moved > 0  # the map differed from the static span at some point
     d = solver.diagnostics()

@@ -90,6 +90,30 @@ def test_slug_frequency_from_the_periodogram_of_a_travelling_train():
     assert m["regime"] == "slug" and m["slug_length_mean"] == pytest.approx(40 * DX, rel=0.02)
 
 
+def test_statistics_window_leaves_the_start_up_transient_out():
+    """A stratified start-up (the level sloshing at 0.2 Hz, a strong low-frequency holdup
+    signal) then the 1.5 Hz train: from statistics_from on the peak is the train's, without it
+    the start-up's."""
+    dt, speed, settle = 0.04, 0.3, 400
+
+    def run(statistics_from):
+        mon = SlugMonitor(pipe_case(), statistics_from=statistics_from)
+        for k in range(settle + 300):
+            if k < settle:
+                liquid = np.ones((NX, NY))
+                liquid[:, int(NY * (0.5 + 0.45 * np.sin(2 * np.pi * 0.2 * k * dt))):] = 0.0
+            else:
+                liquid = bubble_train(shift_columns=int(round(speed * k * dt / DX)))
+            mon.row(snapshot(liquid, t=k * dt))
+        return mon
+
+    mon = run(statistics_from=settle * dt)
+    assert mon.dominant_frequency() == pytest.approx(1.5, rel=0.02)
+    m = mon.metrics([])
+    assert m["regime"] == "slug" and m["slug_length_mean"] == pytest.approx(40 * DX, rel=0.02)
+    assert run(statistics_from=0.0).dominant_frequency() < 0.5
+
+
 def test_periodogram_peak_of_a_sine():
     t = np.arange(2000) * 0.01
     f, p = periodogram(0.3 + 0.1 * np.sin(2 * np.pi * 3.25 * t), 0.01)

@@ -62,14 +62,17 @@ class SlugMonitor:
     """Per-output pipe statistics (rows for series.csv) and the run's slug metrics."""
 
     def __init__(self, case, slug_threshold: float = 0.9, probe: float = 0.5,
-                 dp_length: float = 1.0, sample_interval: float | None = None):
+                 dp_length: float = 1.0, sample_interval: float | None = None,
+                 statistics_from: float = 0.0):
         self.length, self.diameter = case.domain.size
         self.sample_interval = sample_interval or self.diameter / (10 * case.reference.velocity)
         self.periodic = case.boundaries.left.type == "periodic"
         self.threshold = slug_threshold
         self.probe = probe
         self.dp_length = dp_length
+        self.statistics_from = statistics_from
         self.times: list[float] = []
+        self.row_times: list[float] = []
         self.holdup_xt: list[np.ndarray] = []
         self.rows: list[dict] = []
 
@@ -120,6 +123,7 @@ class SlugMonitor:
                "regime": self.regime(liquid)}
         self.sample(snapshot)
         self.rows.append(row)
+        self.row_times.append(float(snapshot["time"]))
         return row
 
     def regime(self, liquid: np.ndarray) -> str:
@@ -147,11 +151,16 @@ class SlugMonitor:
         return "bubbly/dispersed"
 
     def metrics(self, history: list[dict], last_fraction: float = 0.25) -> dict:
-        """Run metrics; averages over the last ``last_fraction`` of the outputs."""
+        """Run metrics; averages over the outputs from ``statistics_from`` on (or, without it,
+        over the last ``last_fraction`` of the outputs)."""
         if not self.rows:
             return {}
-        k0 = int((1.0 - last_fraction) * len(self.rows))
-        tail = self.rows[k0:] or self.rows[-1:]
+        if self.statistics_from > 0:
+            tail = [r for r, t in zip(self.rows, self.row_times, strict=True)
+                    if t >= self.statistics_from]
+        else:
+            tail = self.rows[int((1.0 - last_fraction) * len(self.rows)):]
+        tail = tail or self.rows[-1:]
         final = self.rows[-1]
         ratio = [r["u_gas"] / r["u_mixture"] for r in tail if r["u_mixture"]]
         dp = [r["dp_over_p0"] for r in tail if r["dp_over_p0"] is not None]
@@ -178,18 +187,25 @@ class SlugMonitor:
                 "dp_over_p0_mean": float(np.mean(dp)) if dp else None,
                 "mass_balance_rel": balance}
 
+    def _window(self) -> np.ndarray:
+        """Samples from statistics_from on (all of them if fewer than 8 are left)."""
+        keep = np.array(self.times) >= self.statistics_from
+        return keep if keep.sum() >= 8 else np.ones(len(self.times), dtype=bool)
+
     def dominant_frequency(self) -> float | None:
-        """Peak of the periodogram of the mean-removed probe holdup, resampled uniformly."""
-        t = np.array(self.times)
-        if len(t) < 8:
+        """Peak of the periodogram of the mean-removed probe holdup, resampled uniformly, over
+        the samples from statistics_from on."""
+        if len(self.times) < 8:
             return None
         freq, power = self._periodogram()
         return float(freq[1:][np.argmax(power[1:])]) if power[1:].max() > 0 else None
 
     def _periodogram(self):
-        t = np.array(self.times)
+        keep = self._window()
+        t = np.array(self.times)[keep]
         uniform = np.linspace(t[0], t[-1], len(t))
-        return periodogram(np.interp(uniform, t, self.probe_series()), uniform[1] - uniform[0])
+        return periodogram(np.interp(uniform, t, self.probe_series()[keep]),
+                           uniform[1] - uniform[0])
 
     def write_plots(self, path) -> None:
         """Holdup time series, periodogram and space–time diagram of the holdup."""
@@ -204,6 +220,9 @@ class SlugMonitor:
         ax = fig.add_subplot(grid[0, 0])
         ax.plot(t, self.probe_series(), lw=1.0, label=f"x = {self.probe:.2g} L")
         ax.plot(t, hx.mean(axis=1), lw=1.0, ls="--", label="pipe mean")
+        if self.statistics_from > 0:
+            ax.axvline(self.statistics_from, color="k", lw=0.8, ls=":",
+                       label="statistics from")
         ax.set_xlabel("t [s]")
         ax.set_ylabel("liquid holdup [-]")
         ax.legend(fontsize=8)

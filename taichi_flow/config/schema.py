@@ -347,6 +347,10 @@ class Slugs(Strict):
     sample_interval: float | None = Field(None, gt=0, description=(
         "s between holdup samples (time series, periodogram, space-time diagram); default "
         "D / (10 reference.velocity)"))
+    statistics_from: float = Field(0.0, ge=0, description=(
+        "s: the periodogram and the run's averages use the samples from this time on (the "
+        "start-up transient left out); 0: the periodogram uses the whole run, the averages the "
+        "last quarter of the outputs"))
 
 
 class ContactAngle(Strict):

@@ -14,9 +14,10 @@ Buffers of ``layers`` columns (≥ κh) sit left of x = 0 (inlet, kind INLET) an
   (eqs. 4.2.12–4.2.15), the means over its fluid neighbours.
 * Both keep their own phase, mass and viscosity (extrapolated from the fluid they came from or
   the inlet's phase map) and compute their colour normal and Π themselves (thesis: "explicitly
-  inside the buffers"). With an interface disturbance the inlet's phase map moves: a new inlet
-  particle takes the phase, mass and velocity of the span at its creation (one buffer width
-  upstream of x = 0, so the map reaches the fluid width/u^p later).
+  inside the buffers"). With an interface disturbance the inlet's phase map moves: every step
+  each inlet particle takes the phase, mass and velocity of the span of that instant at its
+  height, so a row of the buffer always moves as one (no particle overtakes another) and the
+  fluid entering at x = 0 follows the span as the LBM's inlet nodes do.
 
 Each step ends with :meth:`BufferPool.transfer` (one kernel): an inlet particle that crossed
 x = 0 becomes fluid and a copy of it, moved back by the buffer width, takes its place (the inlet
@@ -109,7 +110,7 @@ class BufferPool:
     def __init__(self, state, length: float, width: float, dp: float, support: float,
                  inlet_phases=None):
         """``inlet_phases``: (mass per phase, inlet velocity per phase) for a disturbed inlet,
-        whose new particles take their phase from the span passed to :meth:`transfer`."""
+        whose particles take their phase from the span passed to :meth:`transfer`."""
         self.state = state
         self.inlet_phases = inlet_phases
         capacity = state.capacity
@@ -165,10 +166,9 @@ class BufferPool:
         samples = self.samples
         end, outlet_from = length + width, length - support
         disturbed = self.inlet_phases is not None
-        if disturbed:
-            (m0, m1), (u0, u1) = self.inlet_phases
-            u_first, u_second = ti.Vector(u0), ti.Vector(u1)
-            rho_field, theta = st.rho, st.theta
+        (m0, m1), (u0, u1) = self.inlet_phases or ((0.0, 0.0), ((0.0, 0.0), (0.0, 0.0)))
+        u_first, u_second = ti.Vector(u0), ti.Vector(u1)
+        rho_field, theta = st.rho, st.theta
 
         @ti.kernel
         def transfer(n: ti.i32, slot: ti.i32, s0: ti.f64, s1: ti.f64):
@@ -178,6 +178,16 @@ class BufferPool:
             for i in range(n):  # conversions and inlet spawns (appended after n)
                 k, xi = kind[i], x[i][0]
                 dead[i] = 0
+                if ti.static(disturbed):  # the inlet phase map of this instant, row by row
+                    if k == INLET:
+                        second = x[i][1] >= s0 and x[i][1] < s1
+                        phase[i] = ti.select(second, 1, 0)
+                        m[i] = ti.select(second, m1, m0)
+                        rho_field[i] = m[i] * theta[i]
+                        if second:
+                            wall_u[i] = u_second
+                        else:
+                            wall_u[i] = u_first
                 if k == INLET:
                     if xi >= 0.0:
                         j = ti.atomic_add(count[None], 1)
@@ -185,16 +195,7 @@ class BufferPool:
                             copy(i, j)
                             x[j][0] = xi - width
                             pid[j] = ti.atomic_add(next_id[None], 1)
-                            if ti.static(disturbed):  # the inlet phase map of this instant
-                                yj = x[j][1]
-                                second = yj >= s0 and yj < s1
-                                phase[j] = ti.select(second, 1, 0)
-                                m[j] = ti.select(second, m1, m0)
-                                rho_field[j] = m[j] * theta[j]
-                                if second:
-                                    wall_u[j] = u_second
-                                else:
-                                    wall_u[j] = u_first
+
                         else:
                             overflow[None] += 1
                         kind[i] = FLUID
