@@ -88,6 +88,7 @@ def test_slug_frequency_from_the_periodogram_of_a_travelling_train():
     assert mon.dominant_frequency() == pytest.approx(1.5, rel=0.02)
     m = mon.metrics([])
     assert m["regime"] == "slug" and m["slug_length_mean"] == pytest.approx(40 * DX, rel=0.02)
+    assert m["slug_passage_hz"] == pytest.approx(1.5, rel=0.02)
 
 
 def test_statistics_window_leaves_the_start_up_transient_out():

@@ -183,6 +183,7 @@ class SlugMonitor:
                 "gas_over_liquid_speed": float(np.mean([r["u_gas"] / r["u_liquid"]
                                                         for r in tail])),
                 "slug_frequency_hz": self.dominant_frequency(),
+                "slug_passage_hz": self.passage_rate(),
                 "slug_length_mean": float(np.mean([r["slug_length_mean"] for r in tail])),
                 "dp_over_p0_mean": float(np.mean(dp)) if dp else None,
                 "mass_balance_rel": balance}
@@ -199,6 +200,16 @@ class SlugMonitor:
             return None
         freq, power = self._periodogram()
         return float(freq[1:][np.argmax(power[1:])]) if power[1:].max() > 0 else None
+
+    def passage_rate(self) -> float | None:
+        """Slugs passing the probe per second: rises of its holdup through slug_threshold,
+        over the samples from statistics_from on (a count, next to the periodogram's peak)."""
+        keep = self._window()
+        t, holdup = np.array(self.times)[keep], self.probe_series()[keep]
+        if len(t) < 2 or t[-1] <= t[0]:
+            return None
+        slug = holdup >= self.threshold
+        return float((slug[1:] & ~slug[:-1]).sum() / (t[-1] - t[0]))
 
     def _periodogram(self):
         keep = self._window()

@@ -429,8 +429,10 @@ class ColourGradientSolver:
                                         case.domain.size[1 if side in ("left", "right") else 0]))
             for side in SIDES for bc in [getattr(case.boundaries, side)]
             if bc.type == "velocity" and bc.interface_disturbance is not None}
+        # per open node: u, Y and (a disturbed inlet only) the second fluid's u
+        self._open_width = 5 if self._disturbed else 3
         if open_sides:
-            self.open_data = ti.Vector.field(5, real, shape=(NXP, NYP))
+            self.open_data = ti.Vector.field(self._open_width, real, shape=(NXP, NYP))
             # mass carried across each open side since the start: [in, out] (lattice units)
             self.open_flux = ti.field(ti.f64, shape=(len(open_sides), 2))
         open_flux = self.open_flux if open_sides else None
@@ -631,8 +633,8 @@ class ColourGradientSolver:
         self._moments, self._collide = moments, collide
         self.solid.from_numpy(mask)
         if open_sides:
-            self.open_data.from_numpy(inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
-                                      .astype(self.np_real))
+            data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
+            self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
         if has_wetting:
             flag, targets = wetting_targets(mask, angle_map, setup.red_is_fluid, nx, ny,
                                             self.periodic)
@@ -672,7 +674,7 @@ class ColourGradientSolver:
         else:  # inlet_scale: both phases' inlet velocities, the inlet phase map kept
             data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny)
             data[..., (0, 1, 3, 4)] *= control.value
-            self.open_data.from_numpy(data.astype(self.np_real))
+            self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
 
     def _pair(self, which: int):
         return self.f[0][which], self.f[1][which]
