@@ -166,3 +166,25 @@ def test_open_boundary_options_are_checked_before_any_kernel(change, message):
     with pytest.raises((CaseError, ValueError), match=message):
         _channel(**{k: v for k, v in change.items() if k not in ("left", "right")},
                  left=change.get("left"), right=change.get("right"))
+
+
+@pytest.mark.parametrize("disturbed", [False, True])
+def test_lbm_inlet_scale_control_scales_both_phases(disturbed):
+    from taichi_flow.lbm.two_phase import ColourGradientSolver
+
+    backend.init(arch="cpu", precision="f64")
+    left = {"type": "velocity", "velocity": [0.024, 0.0], "second_fluid_velocity": [0.004, 0.0],
+            "second_fluid_span": [0.5, 1.0]}
+    if disturbed:
+        left["interface_disturbance"] = {"amplitude": 0.1, "band": [0.05, 0.2]}
+    solver = ColourGradientSolver(_channel(left=left), live=True)
+    solver.step(20)
+    before = solver.lattice_fields()["ux"][0].copy()
+    solver.set_control("inlet_scale", 0.5)
+    solver.step(1)
+    if disturbed:  # the span moved by one step: compare at nodes that stayed one phase
+        steady = (solver.fluid_fraction()[0] % 1.0 == 0.0)
+        np.testing.assert_allclose(solver.lattice_fields()["ux"][0][steady], 0.5 * before[steady],
+                                   rtol=1e-9)
+    else:
+        np.testing.assert_allclose(solver.lattice_fields()["ux"][0], 0.5 * before, rtol=1e-9)
