@@ -424,6 +424,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             frames.close()
     if slugs is not None and slugs.rows:
         slugs.write_plots(out / "slugs.png")
+        slugs.write_samples(out / "slug_samples.csv")
     movie = None
     if frames is not None and case.output.movie and len(frames.frames) > 1:
         movie = write_movie(frames.frames, out / "movie", fps=case.output.fps)

@@ -91,6 +91,20 @@ def test_slug_frequency_from_the_periodogram_of_a_travelling_train():
     assert m["slug_passage_hz"] == pytest.approx(1.5, rel=0.02)
 
 
+def test_a_slug_flickering_at_the_threshold_passes_once():
+    """Each slug's holdup crosses 0.9 three times on arrival (noise): one passage per slug
+    (without the hysteresis it would count 7.5 Hz)."""
+    mon = SlugMonitor(pipe_case())
+    flicker = [0.2, 0.95, 0.85, 0.95, 0.85, 1.0, 1.0, 0.2]  # multiples of 1/NY
+    for k in range(400):
+        liquid = np.ones((NX, NY))
+        level = flicker[k % len(flicker)]
+        liquid[:, int(round(NY * level)):] = 0.0
+        mon.row(snapshot(liquid, t=k * 0.05))
+    # one slug per 8 samples of 0.05 s: 2.5 Hz
+    assert mon.passage_rate() == pytest.approx(2.5, rel=0.02)
+
+
 def test_statistics_window_leaves_the_start_up_transient_out():
     """A stratified start-up (the level sloshing at 0.2 Hz, a strong low-frequency holdup
     signal) then the 1.5 Hz train: from statistics_from on the peak is the train's, without it

@@ -202,14 +202,29 @@ class SlugMonitor:
         return float(freq[1:][np.argmax(power[1:])]) if power[1:].max() > 0 else None
 
     def passage_rate(self) -> float | None:
-        """Slugs passing the probe per second: rises of its holdup through slug_threshold,
-        over the samples from statistics_from on (a count, next to the periodogram's peak)."""
+        """Slugs passing the probe per second, over the samples from statistics_from on (a
+        count, next to the periodogram's peak): a slug arrives when the probe holdup reaches
+        slug_threshold and has left once it falls below the midpoint between the threshold and
+        the window's mean holdup (hysteresis: a slug flickering at the threshold counts once)."""
         keep = self._window()
         t, holdup = np.array(self.times)[keep], self.probe_series()[keep]
         if len(t) < 2 or t[-1] <= t[0]:
             return None
-        slug = holdup >= self.threshold
-        return float((slug[1:] & ~slug[:-1]).sum() / (t[-1] - t[0]))
+        low = 0.5 * (self.threshold + min(holdup.mean(), self.threshold))
+        passages, inside = 0, bool(holdup[0] >= self.threshold)
+        for h in holdup[1:]:
+            if not inside and h >= self.threshold:
+                passages, inside = passages + 1, True
+            elif inside and h < low:
+                inside = False
+        return passages / float(t[-1] - t[0])
+
+    def write_samples(self, path) -> None:
+        """The holdup samples behind the periodogram: time, probe holdup, pipe-mean holdup."""
+        data = np.column_stack([self.times, self.probe_series(),
+                                np.array(self.holdup_xt).mean(axis=1)])
+        np.savetxt(path, data, delimiter=",", header="time,holdup_probe,holdup_mean",
+                   comments="", fmt="%.8g")
 
     def _periodogram(self):
         keep = self._window()
