@@ -114,7 +114,8 @@ class InterfaceDisturbance(Strict):
 
     amplitude: float = Field(gt=0, description="RMS displacement of the span edges [m]")
     band: tuple[float, float] = Field((0.25, 4.0), description="[f0, f1] in Hz, 0 < f0 < f1")
-    modes: int = Field(16, ge=1, le=1024, description="sinusoids evenly spaced over the band")
+    modes: int = Field(64, ge=1, le=1024, description="sinusoids at random frequencies in the "
+                       "band")
     seed: int = Field(0, ge=0, description="random phases")
 
     @model_validator(mode="after")

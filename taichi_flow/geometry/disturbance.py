@@ -4,10 +4,13 @@ Experiments never feed a pipe a perfectly flat interface, and a convectively uns
 flow only shows its waves (and their growth into slugs) within the pipe length if something seeds
 them. The span edges are displaced by
 
-    δ(t) = A √(2/N) Σ_k sin(2π f_k t + φ_k),    f_k evenly spaced over [f0, f1], φ_k ~ U(0, 2π),
+    δ(t) = A √(2/N) Σ_k sin(2π f_k t + φ_k),    f_k ~ U(f0, f1), φ_k ~ U(0, 2π),
 
-a band-limited signal of RMS A (over times long against 1/f0) with phases from ``seed``, the
-same for both methods. Edges at the side's ends stay there (the span is clipped to the side).
+a band-limited signal of RMS A (over times long against 1/f0) drawn from ``seed``, the same for
+both methods. The frequencies are random, not evenly spaced: a comb of evenly spaced lines
+(tried first, 0.25 Hz apart) imposes its own lines on the slug periodogram (the LBM pipe's peak
+sat on the comb's 1.0 Hz line for two seeds). Edges at the side's ends stay there (the span is
+clipped to the side).
 """
 
 import numpy as np
@@ -18,8 +21,9 @@ class InterfaceDisturbance:
 
     def __init__(self, spec, span: tuple[float, float], side_length: float):
         self.amplitude = spec.amplitude
-        self.frequencies = np.linspace(*spec.band, spec.modes)
-        self.phases = np.random.default_rng(spec.seed).uniform(0.0, 2.0 * np.pi, spec.modes)
+        rng = np.random.default_rng(spec.seed)
+        self.frequencies = rng.uniform(*spec.band, spec.modes)
+        self.phases = rng.uniform(0.0, 2.0 * np.pi, spec.modes)
         self.span, self.side_length = span, side_length
 
     def offset(self, t: float) -> float:
