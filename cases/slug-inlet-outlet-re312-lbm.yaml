@@ -2,10 +2,15 @@
 # 500 x 50 nodes (the Tab. 4.2 grid). Tab. 4.8/4.9 were lost; inferred as in spec seed-cases §8:
 # Ch. 5 fluids (liquid ρ 5, gas ρ 1, μ_g = μ_l / 2), g = 1 m/s², Bo = Δρ g D²/σ = 2222 -> σ =
 # 1.8e-3 N/m, u_l = 2.65 m/s with Re = D u_l / ν_l = 312.5 -> ν_l = 0.00848 m²/s.
-# Inlet (left): 80 % liquid below, 20 % gas on top, each injected at its superficial velocity
-# u^s = α u: liquid 0.8 x 2.65 = 2.12 m/s; the gas velocity is not in the thesis: taken here as
-# twice the liquid's, 4.24 m/s (an assumption). Outlet (right): p = p0. Top wall free-slip,
-# bottom no-slip. Start: stratified 20/80 at the liquid inlet velocity. 30 s of flow.
+# Inlet (left): 80 % liquid below, 20 % gas on top, each phase injected at its superficial
+# velocity u^s = α u with the one u = 2.65 m/s of Re (the thesis' sentence read literally):
+# liquid 0.8 x 2.65 = 2.12 m/s, gas 0.2 x 2.65 = 0.53 m/s (u_g^s = 0.106, u_l^s = 1.70 m/s:
+# intermittent on the Taitel-Dukler map, spec seed-ch5 §1.3). The inlet interface moves by a
+# band-limited random signal (RMS 0.05 D, 0.25-4 Hz, geometry/disturbance.py): without it the
+# waves stay small over the 10 m (measured at Re 125: still stratified at 15 s). Outlet (right):
+# p = p0, closed to backflow (a leaving Taylor bubble otherwise draws the outlet back in: at
+# Re 125 the run went unstable at 7.5 s). Top wall free-slip, bottom no-slip. Start: stratified
+# 20/80 at the liquid inlet velocity. 30 s of flow.
 name: slug-inlet-outlet-re312-lbm
 description: inlet/outlet pipe, stratified inflow forming slugs, Re 312.5
 method: lbm
@@ -19,13 +24,16 @@ surface_tension: 1.8e-3
 body_force: [0.0, -1.0]
 initial_velocity: [2.12, 0.0]
 boundaries:
-  left: {type: velocity, velocity: [2.12, 0.0], second_fluid_velocity: [4.24, 0.0],
-         second_fluid_span: [0.8, 1.0]}
-  right: {type: pressure, pressure: 0.0}
+  left: {type: velocity, velocity: [2.12, 0.0], second_fluid_velocity: [0.53, 0.0],
+         second_fluid_span: [0.8, 1.0], interface_disturbance: {amplitude: 0.05}}
+  right: {type: pressure, pressure: 0.0, backflow: block}
   bottom: {type: wall}
   top: {type: wall, slip: true}
 time: {t_end: 30.0}
 reference: {velocity: 2.65, length: 1.0}
 lbm: {resolution: 50, u_lattice: 0.05}
 output: {interval: 0.25, frame_quantity: phase, streamlines: false}
-analysis: {slugs: {probe: 1.0, dp_length: 0.1}}
+# Slug: a cross-section ≥ 98 % liquid (within one node of full at 50 across; the 0.9 default
+# would count the thin gas film of this 92 % liquid pipe as slugs). Statistics from 5 s on
+# (the thesis: velocities settle after ≈ 4 s; the first slugs reach the outlet at ≈ 4.5 s).
+analysis: {slugs: {probe: 1.0, dp_length: 0.1, slug_threshold: 0.98, statistics_from: 5.0}}
