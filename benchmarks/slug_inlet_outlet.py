@@ -19,10 +19,9 @@ import platform
 import time
 from pathlib import Path
 
-from slug_periodic import fmt
+from slug_periodic import fmt, run_case, save
 
 from taichi_flow.config import load_case
-from taichi_flow.simulation import InstabilityError, run
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
@@ -66,14 +65,7 @@ def main() -> None:
             for re in args.re:
                 name = f"slug-inlet-outlet-re{re}-{method}"
                 case = load_case(ROOT / "cases" / f"{name}.yaml", args.set)
-                out = args.out / f"{name}{args.suffix}"
-                try:
-                    s = run(case, out, overwrite=True, progress=False).summary
-                    status = s["status"]
-                except InstabilityError as exc:
-                    s = json.loads((out / "summary.json").read_text())
-                    status = f"unstable: {exc}"
-                rows.append(row(s, status))
+                rows.append(row(*run_case(case, args.out / f"{name}{args.suffix}")))
     for r in rows:
         print(f"{r['case']}: {r['status'][:60]}, regime {r['regime']}, slugs {r['n_slugs']}, "
               f"f {fmt(r['slug_frequency_hz'])} Hz (passages {fmt(r['slug_passage_hz'])} Hz), "
@@ -106,9 +98,7 @@ def write(rows, args) -> None:
                      f"{fmt(r['bubble_speed_ratio'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['wall_s']:.0f} | "
                      f"{fmt(r['speed'], '.3g')} | {r['thesis']} |")
-    stem = RESULTS / f"slug-inlet-outlet{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows, default=str, indent=1))
+    save(RESULTS / f"slug-inlet-outlet{args.suffix}", lines, rows)
 
 
 if __name__ == "__main__":

@@ -39,13 +39,7 @@ def main() -> None:
     rows = []
     for re in args.re:
         case = load_case(ROOT / "cases" / f"slug-periodic-re{re}-{args.method}.yaml", args.set)
-        out = args.out / f"re{re}-{args.method}{args.suffix}"
-        try:
-            s = run(case, out, overwrite=True, progress=False).summary
-            status = s["status"]
-        except InstabilityError as exc:
-            s = json.loads((out / "summary.json").read_text())
-            status = f"unstable: {exc}"
+        s, status = run_case(case, args.out / f"re{re}-{args.method}{args.suffix}")
         m = s.get("metrics", {})
         speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
         rows.append({"re": re, "status": status, "regime": m.get("regime"),
@@ -65,6 +59,15 @@ def main() -> None:
               f"{speed:.2f} {'MLUPS' if args.method == 'lbm' else 'M p-steps/s'} "
               f"(thesis: {r['thesis']})", flush=True)
     write(rows, args)
+
+
+def run_case(case, out: Path) -> tuple[dict, str]:
+    """(summary, status) of one run; an unstable run gives the summary it kept and why."""
+    try:
+        s = run(case, out, overwrite=True, progress=False).summary
+        return s, s["status"]
+    except InstabilityError as exc:
+        return json.loads((out / "summary.json").read_text()), f"unstable: {exc}"
 
 
 def fmt(v, spec=".4g"):
@@ -92,7 +95,11 @@ def write(rows, args) -> None:
                      f"{fmt(r['slug_length_mean'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['nodes']} | {r['wall_s']:.0f} | "
                      f"{fmt(r['speed'], '.3g')} | {tau} | {r['thesis']} |")
-    stem = RESULTS / f"slug-periodic-{args.method}{args.suffix}"
+    save(RESULTS / f"slug-periodic-{args.method}{args.suffix}", lines, rows)
+
+
+def save(stem: Path, lines: list[str], rows: list[dict]) -> None:
+    """The table as stem.md and the rows as stem.json."""
     stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
     stem.with_suffix(".json").write_text(json.dumps(rows, default=str, indent=1))
 

@@ -86,12 +86,6 @@ class Solid(Strict):
 
     lower: Vector
     upper: Vector
-    interface_disturbance: InterfaceDisturbance | None = Field(None, description=(
-        "two-phase velocity inlet: the second_fluid_span edges move by a random signal, the "
-        "inlet disturbance that seeds interfacial waves"))
-    backflow: Literal["allow", "block"] = Field("allow", description=(
-        "pressure side: 'block' closes a node to inflow while its normal velocity points into "
-        "the domain (stops a leaving bubble from drawing the outlet back in)"))
     contact_angle: float | None = Field(None, gt=0, lt=180, description=(
         "degrees, measured through `fluid`; default 90 (neutral)"))
 
