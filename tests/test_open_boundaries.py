@@ -8,9 +8,9 @@ import pytest
 from taichi_flow import backend
 from taichi_flow.config import case_from_dict
 from taichi_flow.config.loading import CaseError
-from taichi_flow.config.schema import InterfaceDisturbance as DisturbanceSpec
+from taichi_flow.config.schema import InterfaceDisturbance
 from taichi_flow.geometry import INLET
-from taichi_flow.geometry.disturbance import InterfaceDisturbance
+from taichi_flow.geometry.disturbance import DisturbanceSignal
 
 
 def _channel(method="lbm", left=None, right=None, **extra):
@@ -33,8 +33,8 @@ def _channel(method="lbm", left=None, right=None, **extra):
 
 
 def test_disturbance_has_the_requested_rms_band_and_keeps_edges_on_the_side_ends():
-    spec = DisturbanceSpec(amplitude=0.05, band=(0.5, 2.0), modes=8, seed=3)
-    signal = InterfaceDisturbance(spec, (0.8, 1.0), 1.0)
+    spec = InterfaceDisturbance(amplitude=0.05, band=(0.5, 2.0), modes=8, seed=3)
+    signal = DisturbanceSignal(spec, (0.8, 1.0), 1.0)
     t = np.arange(0.0, 400.0, 0.01)
     d = np.array([signal.offset(s) for s in t])
     assert np.sqrt(np.mean(d**2)) == pytest.approx(0.05, rel=0.02)
@@ -44,7 +44,7 @@ def test_disturbance_has_the_requested_rms_band_and_keeps_edges_on_the_side_ends
     assert spectrum[inside].sum() > 0.999 * spectrum.sum()
     lo, hi = zip(*(signal.span_at(s) for s in t[:500]), strict=True)
     assert np.ptp(lo) > 0.05 and set(hi) == {1.0}  # the edge on the top wall stays there
-    again = InterfaceDisturbance(spec, (0.8, 1.0), 1.0)
+    again = DisturbanceSignal(spec, (0.8, 1.0), 1.0)
     assert again.offset(1.234) == signal.offset(1.234)  # reproducible from the seed
 
 

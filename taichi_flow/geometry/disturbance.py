@@ -16,7 +16,7 @@ clipped to the side).
 import numpy as np
 
 
-class InterfaceDisturbance:
+class DisturbanceSignal:
     """δ(t) of a case's ``interface_disturbance`` block and the displaced span."""
 
     def __init__(self, spec, span: tuple[float, float], side_length: float):

@@ -46,7 +46,7 @@ from ..controls import (
     inlet_scale_control,
     update_control,
 )
-from ..geometry.disturbance import InterfaceDisturbance
+from ..geometry.disturbance import DisturbanceSignal
 from ..geometry.regions import second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -425,7 +425,7 @@ class ColourGradientSolver:
         # disturbed inlets: side -> (0-d field of the span in lattice units, its signal)
         self._disturbed = {
             side: (ti.Vector.field(2, real, shape=()),
-                   InterfaceDisturbance(bc.interface_disturbance, bc.second_fluid_span,
+                   DisturbanceSignal(bc.interface_disturbance, bc.second_fluid_span,
                                         case.domain.size[1 if side in ("left", "right") else 0]))
             for side in SIDES for bc in [getattr(case.boundaries, side)]
             if bc.type == "velocity" and bc.interface_disturbance is not None}

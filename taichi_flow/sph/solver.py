@@ -25,7 +25,7 @@ from ..controls import (
     wall_speed_control,
 )
 from ..geometry import FLUID, INLET, OUTLET, box_particles
-from ..geometry.disturbance import InterfaceDisturbance
+from ..geometry.disturbance import DisturbanceSignal
 from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
 from .buffers import BufferPool, make_buffer_motion, make_outlet_update
@@ -164,7 +164,7 @@ class SPHSolver:
             width = setup.wall_layers * setup.dp
             left = b.left
             self.disturbance = None if left.interface_disturbance is None else \
-                InterfaceDisturbance(left.interface_disturbance, left.second_fluid_span,
+                DisturbanceSignal(left.interface_disturbance, left.second_fluid_span,
                                      lengths[1])
             inlet_phases = None if self.disturbance is None else (
                 setup.mass_phase, (left.velocity, left.second_fluid_velocity or left.velocity))
