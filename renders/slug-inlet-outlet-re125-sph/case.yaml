@@ -53,7 +53,7 @@ boundaries:
       band:
       - 0.25
       - 4.0
-      modes: 16
+      modes: 64
       seed: 0
     backflow: allow
     contact_angle: null
