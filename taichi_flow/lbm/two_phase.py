@@ -87,9 +87,9 @@ def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.n
         u_second = np.array([units.velocity_to_lattice(v) for v in
                              (bc.second_fluid_velocity or bc.velocity)])
         red = ~second if setup.red_is_fluid else second
-        values = np.where(second[:, None], u_second[None, :], u_first[None, :])
-        if bc.interface_disturbance is not None:
-            values = np.broadcast_to(u_first, (count, 2))
+        # a disturbed side mixes the two velocities in the kernel: u_first everywhere here
+        mapped = second if bc.interface_disturbance is None else np.zeros(count, dtype=bool)
+        values = np.where(mapped[:, None], u_second[None, :], u_first[None, :])
         values = np.column_stack([values, red.astype(float),
                                   np.broadcast_to(u_second, (count, 2))])
         fixed = {"left": 1, "right": nx, "bottom": 1, "top": ny}[side]
