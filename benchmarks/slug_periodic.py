@@ -1,4 +1,4 @@
-"""Periodic gravity-driven pipe at Re 10/50/100/500 (thesis §4.4.1): regime, bubbles, run time.
+"""Periodic gravity-driven pipe at Re 10/50/100/500 and 1000 (thesis §4.4.1): regime, run time.
 
 Runs cases/slug-periodic-re<Re>-<method>.yaml with the given overrides, prints and writes
 (benchmarks/results/slug-periodic-<method><suffix>.md) the automatically detected regime, the
@@ -7,6 +7,7 @@ slug statistics, mass balance, wall time and throughput, next to the thesis' out
 directories (frames, movie, slugs.png) go under --out.
 
     python benchmarks/slug_periodic.py [--re 10 50 100 500] [--method lbm] [--out DIR]
+                                       [--runs RUN_DIR ...]
                                        [--set key=value ...] [--suffix=-reduced]
 """
 
@@ -24,41 +25,55 @@ from taichi_flow.simulation import InstabilityError, run
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
 THESIS = {10: "3 Taylor bubbles (slug)", 50: "3 Taylor bubbles (slug)",
-          100: "3 Taylor bubbles (slug)", 500: "annular"}
+          100: "3 Taylor bubbles (slug)", 500: "annular",
+          1000: "not run (thesis LBM: outside its stability region above Re 500)"}
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--re", type=int, nargs="+", default=[10, 50, 100, 500])
     p.add_argument("--method", default="lbm")
+    p.add_argument("--runs", type=Path, nargs="+", help="finished run directories to tabulate")
     p.add_argument("--out", type=Path, default=ROOT / "runs" / "slug-periodic")
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--suffix", default="")
     args = p.parse_args()
     RESULTS.mkdir(exist_ok=True)
     rows = []
-    for re in args.re:
-        case = load_case(ROOT / "cases" / f"slug-periodic-re{re}-{args.method}.yaml", args.set)
-        s, status = run_case(case, args.out / f"re{re}-{args.method}{args.suffix}")
-        m = s.get("metrics", {})
-        speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
-        rows.append({"re": re, "status": status, "regime": m.get("regime"),
-                     "n_light_regions": m.get("n_light_regions"),
-                     "bubble_speed_ratio": m.get("bubble_speed_ratio"),
-                     "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
-                     "slug_frequency_hz": m.get("slug_frequency_hz"),
-                     "slug_length_mean": m.get("slug_length_mean"),
-                     "mass_balance_rel": m.get("mass_balance_rel"),
-                     "t": s["simulated_time_s"], "steps": s["steps"],
-                     "wall_s": s["wall_time_s"], "speed": speed,
-                     "nodes": s.get("lbm", {}).get("nx", 0) * s.get("lbm", {}).get("ny", 0),
-                     "tau": s.get("lbm", {}).get("tau"), "thesis": THESIS.get(re)})
-        r = rows[-1]
-        print(f"Re {re:4d}: {status}, regime {r['regime']}, {r['n_light_regions']} light "
-              f"regions, U_gas/U_mix {r['bubble_speed_ratio']}, wall {r['wall_s']:.0f} s, "
-              f"{speed:.2f} {'MLUPS' if args.method == 'lbm' else 'M p-steps/s'} "
-              f"(thesis: {r['thesis']})", flush=True)
+    if args.runs:
+        for d in args.runs:
+            s = json.loads((d / "summary.json").read_text())
+            rows.append(row(s, s["status"], int(s["case"].split("-re")[1].split("-")[0])))
+    else:
+        for re in args.re:
+            case = load_case(ROOT / "cases" / f"slug-periodic-re{re}-{args.method}.yaml",
+                             args.set)
+            rows.append(row(*run_case(case, args.out / f"re{re}-{args.method}{args.suffix}"),
+                            re))
+    for r in rows:
+        print(f"Re {r['re']:4d}: {r['status'][:60]}, regime {r['regime']}, "
+              f"{r['n_light_regions']} light regions, U_gas/U_mix {r['bubble_speed_ratio']}, "
+              f"wall {r['wall_s']:.0f} s, {r['speed']:.2f} "
+              f"{'MLUPS' if args.method == 'lbm' else 'M p-steps/s'} (thesis: {r['thesis']})",
+              flush=True)
     write(rows, args)
+
+
+def row(s: dict, status: str, re: int) -> dict:
+    """One table row from a run's summary."""
+    m = s.get("metrics", {})
+    speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
+    return {"re": re, "status": status, "regime": m.get("regime"),
+            "n_light_regions": m.get("n_light_regions"),
+            "bubble_speed_ratio": m.get("bubble_speed_ratio"),
+            "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
+            "slug_frequency_hz": m.get("slug_frequency_hz"),
+            "slug_length_mean": m.get("slug_length_mean"),
+            "mass_balance_rel": m.get("mass_balance_rel"),
+            "t": s["simulated_time_s"], "steps": s["steps"], "wall_s": s["wall_time_s"],
+            "speed": speed,
+            "nodes": s.get("lbm", {}).get("nx", 0) * s.get("lbm", {}).get("ny", 0),
+            "tau": s.get("lbm", {}).get("tau"), "thesis": THESIS.get(re)}
 
 
 def run_case(case, out: Path) -> tuple[dict, str]:
@@ -76,10 +91,11 @@ def fmt(v, spec=".4g"):
 
 def write(rows, args) -> None:
     unit = "MLUPS" if args.method == "lbm" else "M particle-steps/s"
+    command = ("--runs " + " ".join(str(d) for d in args.runs)) if args.runs else \
+        f"--re {' '.join(map(str, args.re))}{''.join(' --set ' + s for s in args.set)}"
     lines = [f"# Periodic slug pipe ({args.method.upper()}): regime and run time per Re\n",
              f"- date {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, 2 cores, command "
-             f"`python benchmarks/slug_periodic.py --re {' '.join(map(str, args.re))} --method "
-             f"{args.method}{''.join(' --set ' + s for s in args.set)}"
+             f"`python benchmarks/slug_periodic.py --method {args.method} {command}"
              f"{' --suffix=' + args.suffix if args.suffix else ''}`",
              "- regime, regions and speeds detected by taichi_flow/analysis/slugs.py from the "
              "final state (speeds averaged over the last quarter of the outputs); "
