@@ -333,6 +333,32 @@ def test_wetting_targets_and_geometric_wall_values():
     assert cot[3, NY - 1] == pytest.approx(1 / math.tan(math.radians(60.0)))
 
 
+def test_geometric_wall_value_sits_on_the_wall_line(f64):
+    """Free-slip walls at θ = 90° with the Ding & Spelt value imposed on the wall line are mirror
+    planes: a half bubble on the wall evolves as the upper half of the whole bubble in a periodic
+    box twice as tall, within 1e-6 (the whole bubble keeps its own up-down symmetry to 7e-8).
+    Imposed at the first fluid node instead, the mirror plane sat half a node inside the wall:
+    0.012 apart here, and the 150° droplet came out 159°."""
+    wall = {"type": "wall", "slip": True, "contact_angle": 90.0}
+    common = ["lbm.colour_gradient.galilean_correction=false"]
+    half = bubble_case(*common, domain={"size": [1.0, 0.5]},
+                       second_fluid={**BUBBLE["second_fluid"], "regions": [
+                           {"shape": "circle", "centre": [0.5, 0.0], "radius": 0.2}]},
+                       boundaries={**BUBBLE["boundaries"], "bottom": wall, "top": wall},
+                       lbm={**BUBBLE["lbm"], "resolution": 16})
+    whole = bubble_case(*common, second_fluid={**BUBBLE["second_fluid"], "regions": [
+        {"shape": "circle", "centre": [0.5, 0.5], "radius": 0.2}]})
+    snaps = []
+    for case in (half, whole):
+        solver = ColourGradientSolver(case)
+        solver.step(150)
+        snaps.append(solver.snapshot()["fields"])
+    upper = np.s_[:, 16:]
+    assert np.abs(snaps[1]["u"][upper]).max() > 1e-4  # the bubble is not at rest
+    np.testing.assert_allclose(snaps[0]["phase"], snaps[1]["phase"][upper], atol=1e-6)
+    np.testing.assert_allclose(snaps[0]["u"], snaps[1]["u"][upper], atol=1e-6)
+
+
 @pytest.mark.validation
 def test_contact_angle_droplet_60(tmp_path):
     """Droplet at θ = 60° (measured 62.1°; the sweep is benchmarks/contact_angle.py)."""

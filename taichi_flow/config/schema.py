@@ -221,8 +221,9 @@ class ColourGradient(Strict):
         "thesis' λ ω_eff"))
     wetting: Literal["geometric", "reorientation"] = Field("geometric", description=(
         "walls with a contact angle: 'reorientation' = the thesis' neutral ψ extrapolation "
-        "(eq. 3.12.27) + gradient re-orientation (Xu 2017); 'geometric' also sets the wall ψ "
-        "from ∂_n ψ = −cot θ |∂_t ψ| (Ding & Spelt 2007)"))
+        "(eq. 3.12.27) + gradient re-orientation (Xu 2017); 'geometric' sets the wall ψ from "
+        "∂_n ψ = −cot θ |∂_t ψ| on the wall line (Ding & Spelt 2007) instead (solid boxes keep "
+        "the re-orientation)"))
     energy_source: bool = Field(False, description=(
         "include the e-moment term C_1 of the Ba source (eq. 3.12.19); measured to destabilise "
         "density ratios ≥ 100 and to raise the Galilean error, so off by default"))

@@ -10,9 +10,10 @@ Per step (spec §7.0, A17), two parallel loops over the nodes:
    walls with a contact angle), copies on periodic sides, zero normal gradient on open sides.
 2. ``collide``: pull again, S2I4 gradients of ψ and Q, colour-blind MRT collision (rates
    λω_eff, ω_eff; eq. 3.12.17) on Σ_k m^{k,eq}, Ba source C (spec §7.5, C_7 corrected) and Guo
-   force in moment space, wetting (gradient re-orientation next to solids with a contact angle),
-   perturbation (surface tension), recolouring; the two colours are written to the other
-   population buffer (ping-pong, no copy kernel).
+   force in moment space, wetting (gradient re-orientation next to solid boxes with a contact
+   angle, and next to such walls unless ``wetting`` is 'geometric'), perturbation (surface
+   tension), recolouring; the two colours are written to the other population buffer
+   (ping-pong, no copy kernel).
 
 The q-moment rate follows Ginzburg's "magic" Λ = 3/16 by default instead of the thesis' λω_eff:
 with λω_eff the heavy layer of the ratio-100 layered Poiseuille slips at the wall (profile L2
@@ -219,6 +220,14 @@ def geometric_wall(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, 
     return direction, cot
 
 
+def _ghost_ring(NXP: int, NYP: int, NX: int, NY: int) -> np.ndarray:
+    """Mask of the ghost ring (the wall sides) on the padded lattice."""
+    ring = np.zeros((NXP, NYP), dtype=bool)
+    ring[:NX, :NY] = True
+    ring[1:NX - 1, 1:NY - 1] = False
+    return ring
+
+
 def solid_mask(case, nx: int, ny: int, NXP: int, NYP: int, dx: float):
     """Solid codes on the padded lattice (1 no-slip, 2/3 free-slip horizontal/vertical wall) and
     the contact angle of each solid node (NaN: neutral). Wall sides fill the ghost ring; solid
@@ -372,17 +381,23 @@ class ColourGradientSolver:
             boundary_solids_f = ti.Vector.field(2, ti.i32, shape=n_boundary_solids)
             boundary_solids_f.from_numpy(nodes)
         angles = {side: getattr(case.boundaries, side).contact_angle for side in SIDES}
-        has_wetting = bool(np.isfinite(angle_map).any())
-        geometric = cg.wetting == "geometric"
-        if has_wetting:  # gradient re-orientation targets n1, n2 at wall-adjacent fluid nodes
+        # 'geometric': walls with an angle get the Ding & Spelt ghost value and solid boxes the
+        # re-orientation; 'reorientation': both get the re-orientation
+        geometric = cg.wetting == "geometric" and any(a is not None for a in angles.values())
+        reorient_angle = angle_map.copy()
+        if geometric:
+            reorient_angle[_ghost_ring(NXP, NYP, NX, NY)] = np.nan
+        has_reorientation = bool(np.isfinite(reorient_angle).any())
+        if has_reorientation:  # gradient re-orientation targets n1, n2 at solid-adjacent nodes
             self.wet_flag = ti.field(ti.i8, shape=(NXP, NYP))
             self.wet_n = ti.Vector.field(4, real, shape=(NXP, NYP))
+        if geometric:
             self.wall_dir = ti.field(ti.i8, shape=(NXP, NYP))
             self.wall_cot = ti.field(real, shape=(NXP, NYP))
-        wet_flag = self.wet_flag if has_wetting else None
-        wet_n = self.wet_n if has_wetting else None
-        wall_dir = self.wall_dir if has_wetting else None
-        wall_cot = self.wall_cot if has_wetting else None
+        wet_flag = self.wet_flag if has_reorientation else None
+        wet_n = self.wet_n if has_reorientation else None
+        wall_dir = self.wall_dir if geometric else None
+        wall_cot = self.wall_cot if geometric else None
         rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
         qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
         solid = self.solid
@@ -502,11 +517,14 @@ class ColourGradientSolver:
             else:
                 fx, nx_ = NX - 2, -1
             centre = psi_f[fx, fy]
-            second = fluid_psi(fx + nx_, fy + ny_, centre)
             tx, ty = ny_ * ny_, nx_ * nx_  # tangent
             plus = fluid_psi(fx + tx, fy + ty, centre)
             minus = fluid_psi(fx - tx, fy - ty, centre)
-            return ti.min(1.0, ti.max(-1.0, second + wall_cot[x, y] * ti.abs(plus - minus)))
+            # imposed on the wall line, half-way between ghost and first fluid node:
+            # (ψ_1 − ψ_ghost)/Δx = cot θ_r |ψ_{+t} − ψ_{−t}|/(2Δx), kept within the pure phases
+            # (or ψ_1, where round-off put it just outside them)
+            value = centre + 0.5 * wall_cot[x, y] * ti.abs(plus - minus)
+            return ti.min(ti.max(1.0, centre), ti.max(ti.min(-1.0, centre), value))
 
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
@@ -547,7 +565,7 @@ class ColourGradientSolver:
                     x, y = NX - 1, k - 2 * NX - NY
                 if solid[x, y] != 0:
                     psi_f[x, y] = extrapolate_psi(x, y)
-                    if ti.static(has_wetting and geometric):
+                    if ti.static(geometric):
                         d = wall_dir[x, y]
                         if d != 0:
                             psi_f[x, y] = geometric_ghost(x, y, d)
@@ -603,7 +621,7 @@ class ColourGradientSolver:
                                   source, source_moments)
                 cx, cy = gradient(psi_f, x, y)
                 cn = ti.sqrt(cx * cx + cy * cy)
-                if ti.static(has_wetting):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
+                if ti.static(has_reorientation):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
                     if wet_flag[x, y] != 0 and cn > 1e-12:
                         t = wet_n[x, y]
                         d1 = (cx / cn - t[0]) ** 2 + (cy / cn - t[1]) ** 2
@@ -635,11 +653,12 @@ class ColourGradientSolver:
         if open_sides:
             data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
             self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
-        if has_wetting:
-            flag, targets = wetting_targets(mask, angle_map, setup.red_is_fluid, nx, ny,
+        if has_reorientation:
+            flag, targets = wetting_targets(mask, reorient_angle, setup.red_is_fluid, nx, ny,
                                             self.periodic)
             self.wet_flag.from_numpy(flag)
             self.wet_n.from_numpy(targets.astype(self.np_real))
+        if geometric:
             direction, cot = geometric_wall(mask, angles, setup.red_is_fluid, NX, NY)
             self.wall_dir.from_numpy(direction)
             self.wall_cot.from_numpy(cot.astype(self.np_real))
