@@ -21,7 +21,7 @@ boundaries:
   right: {type: periodic}
   bottom: {type: wall, contact_angle: 60.0}
   top: {type: wall}
-time: {t_end: 4.0}
+time: {t_end: 8.0}   # the 30° droplet still spreads at 4 s (-0.5° over the last second)
 reference: {velocity: 0.01, length: 0.33}
 lbm:
   resolution: 100
