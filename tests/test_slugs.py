@@ -78,6 +78,18 @@ def test_regimes(layout, regime):
     assert SlugMonitor(pipe_case()).regime(liquid) == regime
 
 
+@pytest.mark.parametrize("diameter,regime", [(0.8, "slug"), (0.5, "bubbly/dispersed")])
+def test_round_bubbles_filling_the_pipe_are_taylor_bubbles(diameter, regime):
+    """Three round bubbles shorter than D: Taylor (slug) bubbles when their area-equivalent
+    diameter is ≥ 0.6 D (the thesis' three Taylor bubbles at Re 10 are such), else bubbly."""
+    X, Y = np.meshgrid(np.arange(NX) + 0.5, np.arange(NY) + 0.5, indexing="ij")
+    liquid = np.ones((NX, NY))
+    for c in (50, 150, 250):
+        liquid[np.hypot(X - c, Y - NY / 2) < diameter * NY / 2] = 0.0
+    assert label_regions(liquid < 0.5, periodic_x=True)[1] == 3
+    assert SlugMonitor(pipe_case()).regime(liquid) == regime
+
+
 def test_slug_frequency_from_the_periodogram_of_a_travelling_train():
     """Train of period 0.2 m moving at 0.3 m/s past the probe: f = 1.5 Hz."""
     mon = SlugMonitor(pipe_case())

@@ -9,8 +9,10 @@ snapshots are read through analysis.particles.particle_grid).
 * slugs: runs of columns with H ≥ ``slug_threshold`` (liquid bridging the pipe);
 * regime: annular (one light region spanning the pipe, liquid on both walls everywhere),
   stratified / wavy (light region spanning the pipe along one wall; wavy when the interface
-  height varies by more than 5 % of D), slug (separate light regions, one at least D long, and
-  bridging slugs), bubbly/dispersed (separate shorter light regions), mist (liquid as droplets);
+  height varies by more than 5 % of D), slug (separate light regions, one a Taylor bubble —
+  at least D long, or of area-equivalent diameter ≥ 0.6 D, where bubbles fill the pipe and rise
+  as slug bubbles (Clift, Grace & Weber 1978) — and bridging slugs), bubbly/dispersed (separate
+  smaller light regions), mist (liquid as droplets);
 * bubble speed ratio: mean u_x of the light phase over the mixture velocity (area mean u_x);
 * slug frequency: peak of the periodogram of the mean-removed holdup at the probe station;
 * pressure drop over the first ``dp_length`` × D of the pipe over the absolute pressure p0.
@@ -143,10 +145,14 @@ class SlugMonitor:
             # interface height = liquid depth per column
             depth = holdup * self.diameter
             return "wavy" if depth.std() > 0.05 * self.diameter else "stratified"
-        # Taylor bubbles: some light region at least one diameter long, with bridging slugs
-        extent = max((labels == k).any(axis=1).sum() for k in range(1, n + 1))
+        # Taylor bubbles: a light region at least one diameter long or of area-equivalent
+        # diameter ≥ 0.6 D, with bridging slugs
         dx = self.length / liquid.shape[0]
-        if (holdup >= self.threshold).any() and extent * dx >= self.diameter:
+        dy = self.diameter / liquid.shape[1]
+        extent = max((labels == k).any(axis=1).sum() for k in range(1, n + 1)) * dx
+        area = np.bincount(labels.ravel(), minlength=n + 1)[1:].max() * dx * dy
+        taylor = extent >= self.diameter or 2.0 * np.sqrt(area / np.pi) >= 0.6 * self.diameter
+        if (holdup >= self.threshold).any() and taylor:
             return "slug"
         return "bubbly/dispersed"
 
