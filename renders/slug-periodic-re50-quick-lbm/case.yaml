@@ -56,6 +56,8 @@ boundaries:
     slip: false
     second_fluid_velocity: null
     second_fluid_span: null
+    interface_disturbance: null
+    backflow: allow
     contact_angle: null
   right:
     type: periodic
@@ -64,6 +66,8 @@ boundaries:
     slip: false
     second_fluid_velocity: null
     second_fluid_span: null
+    interface_disturbance: null
+    backflow: allow
     contact_angle: null
   bottom:
     type: wall
@@ -72,6 +76,8 @@ boundaries:
     slip: false
     second_fluid_velocity: null
     second_fluid_span: null
+    interface_disturbance: null
+    backflow: allow
     contact_angle: 10.0
   top:
     type: wall
@@ -80,6 +86,8 @@ boundaries:
     slip: false
     second_fluid_velocity: null
     second_fluid_span: null
+    interface_disturbance: null
+    backflow: allow
     contact_angle: 10.0
 initial_velocity:
 - 0.79057
@@ -122,6 +130,7 @@ output:
   frame_quantity: phase
   streamlines: false
   fps: 15
+  renderer: matplotlib
 analysis:
   ghia: null
   average_last: 0.0
@@ -134,6 +143,7 @@ analysis:
     probe: 0.5
     dp_length: 1.0
     sample_interval: null
+    statistics_from: 0.0
   contact_angle: null
   inlet_outlet: false
   capillary_rise: null
