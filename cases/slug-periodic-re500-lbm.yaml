@@ -7,7 +7,7 @@
 name: slug-periodic-re500-lbm
 description: periodic pipe, bubbly flow coalescing into annular flow expected, Re 500
 method: lbm
-backend: {precision: f32}   # f32 round-off: the gas mass drifts 0.8-1.1 % over 30 s (Re 10, 5 s of Re 1000); f64 keeps it to 1e-12
+backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000); f64 keeps it to 1e-12
 domain: {size: [0.6, 0.1]}
 fluid: {density: 5.0, viscosity: 0.0005}        # liquid, mu_l = 0.0025 Pa s
 second_fluid:
