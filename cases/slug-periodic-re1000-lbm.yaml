@@ -8,7 +8,7 @@
 name: slug-periodic-re1000-lbm
 description: periodic pipe, bubbly flow at twice the thesis LBM's highest Re, Re 1000
 method: lbm
-backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000); f64 keeps it to 1e-12
+backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000, 2.4 % at Re 500); f64 keeps it to 1e-12
 domain: {size: [0.6, 0.1]}
 fluid: {density: 5.0, viscosity: 0.00035355}      # liquid, mu_l = 0.0017678 Pa s
 second_fluid:
@@ -28,6 +28,6 @@ boundaries:   # liquid wets the walls (thesis θ_c = 0; 10° keeps the scheme aw
   top: {type: wall, contact_angle: 10.0}
 time: {t_end: 30.0}
 reference: {velocity: 3.5355, length: 0.1}
-lbm: {resolution: 91, u_lattice: 0.06}   # tau_l 0.516, tau_g 0.541
+lbm: {resolution: 91, u_lattice: 0.06}   # tau 0.557 (liquid), 0.528 (gas), with the phase sound speeds
 output: {interval: 0.5, frame_quantity: phase, streamlines: false}
 analysis: {slugs: {}}

@@ -7,7 +7,7 @@
 name: slug-periodic-re50-lbm
 description: periodic pipe, bubbly flow coalescing into Taylor bubbles, Re 50
 method: lbm
-backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000); f64 keeps it to 1e-12
+backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000, 2.4 % at Re 500); f64 keeps it to 1e-12
 domain: {size: [0.6, 0.1]}
 fluid: {density: 5.0, viscosity: 0.0015811}        # liquid, mu_l = 0.007906 Pa s
 second_fluid:

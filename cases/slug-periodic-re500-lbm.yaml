@@ -7,7 +7,7 @@
 name: slug-periodic-re500-lbm
 description: periodic pipe, bubbly flow coalescing into annular flow expected, Re 500
 method: lbm
-backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000); f64 keeps it to 1e-12
+backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000, 2.4 % at Re 500); f64 keeps it to 1e-12
 domain: {size: [0.6, 0.1]}
 fluid: {density: 5.0, viscosity: 0.0005}        # liquid, mu_l = 0.0025 Pa s
 second_fluid:
@@ -27,6 +27,6 @@ boundaries:   # liquid wets the walls (thesis θ_c = 0; 10° keeps the scheme aw
   top: {type: wall, contact_angle: 10.0}
 time: {t_end: 30.0}
 reference: {velocity: 2.5, length: 0.1}
-lbm: {resolution: 91, u_lattice: 0.06}   # tau_l 0.533, tau_g 0.582; halves the steps of u_lattice 0.03
+lbm: {resolution: 91, u_lattice: 0.06}   # tau 0.614 (liquid), 0.557 (gas); half the steps of u_lattice 0.03
 output: {interval: 0.5, frame_quantity: phase, streamlines: false}
 analysis: {slugs: {}}
