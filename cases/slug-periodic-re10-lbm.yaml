@@ -7,7 +7,8 @@
 name: slug-periodic-re10-lbm
 description: periodic pipe, bubbly flow coalescing into Taylor bubbles, Re 10
 method: lbm
-backend: {precision: f32}   # f32 round-off: the gas mass drifts 1.1-1.3 % over 30 s (Re 10, 50; 0.9 % in 5 s at Re 1000, 2.4 % at Re 500); f64 keeps it to 1e-12
+backend: {precision: f64}   # each phase's mass to round-off for 7-16 % less speed than f32 (0.5 s probes, 17.3-18.7 vs 20.0-20.1 MLUPS);
+# in f32 the gas mass drifted 0.9-2.4 % (benchmarks/results/slug-periodic-lbm-thesis-size.md, run in f32)
 domain: {size: [0.6, 0.1]}
 fluid: {density: 5.0, viscosity: 0.0035355}        # liquid, mu_l = 0.01768 Pa s
 second_fluid:
