@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import re
 import time
 from pathlib import Path
 
@@ -43,13 +44,15 @@ def main() -> None:
     if args.runs:
         for d in args.runs:
             s = json.loads((d / "summary.json").read_text())
-            rows.append(row(s, s["status"], int(s["case"].split("-re")[1].split("-")[0])))
+            found = re.search(r"-re(\d+)", s["case"])
+            if found is None:
+                raise SystemExit(f"{d}: case name {s['case']!r} has no -re<Re> in it")
+            rows.append(row(s, s["status"], int(found.group(1))))
     else:
-        for re in args.re:
-            case = load_case(ROOT / "cases" / f"slug-periodic-re{re}-{args.method}.yaml",
-                             args.set)
-            rows.append(row(*run_case(case, args.out / f"re{re}-{args.method}{args.suffix}"),
-                            re))
+        for reynolds in args.re:
+            name = f"re{reynolds}-{args.method}"
+            case = load_case(ROOT / "cases" / f"slug-periodic-{name}.yaml", args.set)
+            rows.append(row(*run_case(case, args.out / f"{name}{args.suffix}"), reynolds))
     for r in rows:
         print(f"Re {r['re']:4d}: {r['status'][:60]}, regime {r['regime']}, "
               f"{r['n_light_regions']} light regions, U_gas/U_mix {r['bubble_speed_ratio']}, "
@@ -59,11 +62,11 @@ def main() -> None:
     write(rows, args)
 
 
-def row(s: dict, status: str, re: int) -> dict:
+def row(s: dict, status: str, reynolds: int) -> dict:
     """One table row from a run's summary."""
     m = s.get("metrics", {})
     speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
-    return {"re": re, "status": status, "regime": m.get("regime"),
+    return {"re": reynolds, "status": status, "regime": m.get("regime"),
             "n_light_regions": m.get("n_light_regions"),
             "bubble_speed_ratio": m.get("bubble_speed_ratio"),
             "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
@@ -73,7 +76,7 @@ def row(s: dict, status: str, re: int) -> dict:
             "t": s["simulated_time_s"], "steps": s["steps"], "wall_s": s["wall_time_s"],
             "speed": speed,
             "nodes": s.get("lbm", {}).get("nx", 0) * s.get("lbm", {}).get("ny", 0),
-            "tau": s.get("lbm", {}).get("tau"), "thesis": THESIS.get(re)}
+            "tau": s.get("lbm", {}).get("tau"), "thesis": THESIS.get(reynolds)}
 
 
 def run_case(case, out: Path) -> tuple[dict, str]:
