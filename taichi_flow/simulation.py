@@ -33,6 +33,9 @@ SERIES_COLUMNS = ["time", "step", "mass", "kinetic_energy", "max_speed", "mach",
 SLUG_COLUMNS = ["holdup_mean", "holdup_probe", "n_light_regions", "n_slugs", "slug_length_mean",
                 "u_mixture", "u_gas", "u_liquid", "dp_over_p0", "regime"]
 
+CAPILLARY_SERIES = ("capillary_height_gap", "capillary_height_outer",
+                    "capillary_mean_height_gap", "capillary_mean_height_outer")
+
 
 class RunDirectoryError(RuntimeError):
     pass
@@ -326,8 +329,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             ("left", "right", "bottom", "top")) else []) + \
         (SLUG_COLUMNS if case.analysis.slugs else []) + \
         (["bubble_tip", "spike_tip"] if case.analysis.rayleigh_taylor else []) + \
-        (["capillary_height_gap", "capillary_height_outer"] if case.analysis.capillary_rise
-         else []) + (["contact_angle_deg"] if case.analysis.contact_angle else []) + \
+        (list(CAPILLARY_SERIES) if case.analysis.capillary_rise else []) + \
+        (["contact_angle_deg"] if case.analysis.contact_angle else []) + \
         list(getattr(solver, "series_columns", [])) + \
         [f"control_{name}" for name in solver.controls]
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
@@ -351,8 +354,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             diag.update(extra)
         if case.analysis.capillary_rise is not None:
             rise = capillary_rise_errors(snap, case)
-            extra.update({k: rise[k] for k in ("capillary_height_gap",
-                                               "capillary_height_outer")})
+            extra.update({k: rise[k] for k in CAPILLARY_SERIES})
         if case.analysis.contact_angle is not None:
             extra["contact_angle_deg"] = contact_angle_from_droplet(
                 snap, case.analysis.contact_angle.wall, case.domain.size)["contact_angle_deg"] \

@@ -313,13 +313,12 @@ def test_two_phase_zou_he_imposes_velocity_and_pressure(f64):
     np.testing.assert_allclose(phase[light], 0.0, atol=1e-12)
 
 
-def test_wetting_targets_and_geometric_wall_values():
-    from taichi_flow.lbm.two_phase import geometric_wall, wetting_targets
+def test_wetting_targets_and_geometric_face_values():
+    from taichi_flow.lbm.two_phase import geometric_faces, wetting_targets
 
     NX, NY = 8, 6
     mask = np.zeros((NX, NY), np.int8)
     mask[:, 0] = mask[:, -1] = 1  # bottom and top walls
-    angles = {"bottom": 90.0, "top": 60.0}
     angle_map = np.full((NX, NY), np.nan)
     angle_map[:, 0], angle_map[:, -1] = 90.0, 60.0
     flag, t = wetting_targets(mask, angle_map, True, NX - 2, NY - 2, (True, False))
@@ -327,10 +326,17 @@ def test_wetting_targets_and_geometric_wall_values():
     # 90°: the two candidates are the wall tangents
     np.testing.assert_allclose(sorted([t[3, 1][0], t[3, 1][2]]), [-1.0, 1.0], atol=1e-12)
     np.testing.assert_allclose([t[3, 1][1], t[3, 1][3]], 0.0, atol=1e-12)
-    direction, cot = geometric_wall(mask, angles, True, NX, NY)
-    assert direction[3, 0] == 1 and direction[3, NY - 1] == 2 and direction[0, 0] == 0
-    assert cot[3, 0] == pytest.approx(0.0, abs=1e-12)
+    mask[2:6, 1], angle_map[2:6, 1] = 1, 45.0  # a solid box on the bottom wall, x = 2..5
+    direction, cot = geometric_faces(mask, angle_map, True, NX - 2, NY - 2, (True, False))
+    assert direction[1, 0] == 1 and direction[3, NY - 1] == 2
+    assert direction[0, 0] == 1  # periodic x: the ghost corner is the wall's periodic image
+    assert direction[3, 1] == 1 and direction[4, 1] == 1  # the box's top face
+    assert direction[2, 1] == 0 and direction[5, 1] == 0  # its corners: neutral extrapolation
+    assert direction[3, 0] == 0  # the wall under the box touches no fluid
+    assert direction[3, 2] == 0  # fluid
+    assert cot[1, 0] == pytest.approx(0.0, abs=1e-12)
     assert cot[3, NY - 1] == pytest.approx(1 / math.tan(math.radians(60.0)))
+    assert cot[3, 1] == pytest.approx(1.0)  # red is `fluid`: θ_red = θ = 45°
 
 
 def test_geometric_wall_value_sits_on_the_wall_line(f64):
@@ -357,6 +363,37 @@ def test_geometric_wall_value_sits_on_the_wall_line(f64):
     assert np.abs(snaps[1]["u"][upper]).max() > 1e-4  # the bubble is not at rest
     np.testing.assert_allclose(snaps[0]["phase"], snaps[1]["phase"][upper], atol=1e-6)
     np.testing.assert_allclose(snaps[0]["u"], snaps[1]["u"][upper], atol=1e-6)
+
+
+def test_solid_box_face_wets_as_a_wall(f64):
+    """A droplet at θ = 60° on the top face of a solid box that fills the bottom rows evolves
+    exactly as the same droplet on a wall with θ = 60° (the Ding & Spelt value on the box face,
+    half-way bounce-back at both): fields equal to 1e-12 after 150 steps."""
+    drop = {**BUBBLE["second_fluid"], "regions": [
+        {"shape": "circle", "centre": [0.5, 0.0], "radius": 0.2}]}
+    wetting = {"type": "wall", "contact_angle": 60.0}
+    periodic_x = {"left": {"type": "periodic"}, "right": {"type": "periodic"}}
+    on_wall = bubble_case(domain={"size": [1.0, 0.5]}, second_fluid=drop,
+                          boundaries={**periodic_x, "bottom": wetting, "top": {"type": "wall"}},
+                          lbm={**BUBBLE["lbm"], "resolution": 16})
+    rows = 4  # Δx = 1/32
+    drop_on_box = {**drop, "regions": [{**drop["regions"][0], "centre": [0.5, rows / 32]}]}
+    on_box = bubble_case(domain={"size": [1.0, 0.5 + rows / 32]}, second_fluid=drop_on_box,
+                         boundaries={**periodic_x, "bottom": {"type": "wall"},
+                                     "top": {"type": "wall"}},
+                         solids=[{"lower": [0.0, 0.0], "upper": [1.0, rows / 32],
+                                  "contact_angle": 60.0}],
+                         lbm={**BUBBLE["lbm"], "resolution": 16 + rows})
+    snaps = []
+    for case in (on_wall, on_box):
+        solver = ColourGradientSolver(case)
+        solver.step(150)
+        snaps.append(solver.snapshot()["fields"])
+    above = np.s_[:, rows:]
+    assert snaps[1]["solid"][:, :rows].all() and not snaps[1]["solid"][above].any()
+    assert np.abs(snaps[0]["u"]).max() > 1e-4  # the droplet spreads
+    np.testing.assert_allclose(snaps[1]["phase"][above], snaps[0]["phase"], atol=1e-12)
+    np.testing.assert_allclose(snaps[1]["u"][above], snaps[0]["u"], atol=1e-12)
 
 
 @pytest.mark.validation
@@ -400,10 +437,12 @@ def test_free_slip_top_wall_gives_the_half_channel_profile(f64):
 
 def test_solid_box_inside_the_domain(f64):
     """A wetting solid box in a periodic two-phase box: masses conserved, no flow inside the
-    solid, wetting targets on the fluid nodes around it."""
-    case = bubble_case(solids=[{"lower": [0.4, 0.1], "upper": [0.6, 0.3], "contact_angle": 45}],
-                       second_fluid={"density": 1.0, "viscosity": 0.2274, "regions": [
-                           {"shape": "layer", "level": 0.5, "above": True}]})
+    solid, the wall value on its faces (geometric wetting) or re-orientation targets on the
+    fluid nodes around it."""
+    box = dict(solids=[{"lower": [0.4, 0.1], "upper": [0.6, 0.3], "contact_angle": 45}],
+               second_fluid={"density": 1.0, "viscosity": 0.2274, "regions": [
+                   {"shape": "layer", "level": 0.5, "above": True}]})
+    case = bubble_case(**box)
     solver = ColourGradientSolver(case)
     d0 = solver.diagnostics()
     solver.step(200)
@@ -416,5 +455,10 @@ def test_solid_box_inside_the_domain(f64):
     assert np.abs(snap["fields"]["u"][solid]).max() == 0.0
     assert np.isfinite(snap["fields"]["u"][~solid]).all()
     assert solver.stability_problem() is None
-    flags = solver.wet_flag.to_numpy()[1:solver.nx + 1, 1:solver.ny + 1].astype(bool)
+    faces = solver.wall_dir.to_numpy()[1:solver.nx + 1, 1:solver.ny + 1]
+    assert (faces != 0).sum() == 2 * (7 - 2) + 2 * (6 - 2)  # the box's faces, corners left out
+    assert not (faces[~solid] != 0).any()
+    reoriented = ColourGradientSolver(bubble_case("lbm.colour_gradient.wetting=reorientation",
+                                                  **box))
+    flags = reoriented.wet_flag.to_numpy()[1:solver.nx + 1, 1:solver.ny + 1].astype(bool)
     assert flags.sum() == 2 * (7 + 6) + 4  # the ring of fluid nodes around the box

@@ -183,19 +183,49 @@ def meniscus_height(snapshot: dict, x: float) -> float:
     return float(y0 + dy * (j + (below[j] - 0.5) / (below[j] - above[j])))
 
 
+def channel_mean_height(snapshot: dict, x_range, y_range) -> float:
+    """Mean height of ``fluid`` in a vertical channel: y_lo + (area of fluid between the rows
+    inside ``y_range``)/(width of the columns inside ``x_range``), phase clipped to [0, 1]."""
+    phase = np.clip(np.asarray(snapshot["fields"]["phase"], dtype=np.float64), 0.0, 1.0)
+    (x0, y0), (dx, dy) = snapshot["origin"], snapshot["spacing"]
+    xc = x0 + dx * np.arange(phase.shape[0])
+    yc = y0 + dy * np.arange(phase.shape[1])
+    cols = (xc > x_range[0]) & (xc < x_range[1])
+    rows = (yc > y_range[0]) & (yc < y_range[1])
+    if not cols.any() or not rows.any():
+        return float("nan")
+    y_lo = yc[rows][0] - 0.5 * dy
+    return float(y_lo + phase[np.ix_(cols, rows)].sum(axis=1).mean() * dy)
+
+
 def capillary_rise_errors(snapshot: dict, case) -> dict:
-    """Meniscus heights at the centres of the narrow and the outer channel against Jurin's law:
-    Δh = 2σ cos θ / (Δρ g) (1/D_gap − 1/D_outer), θ of the solids (through `fluid`)."""
+    """Capillary rise in two connected vertical channels against Jurin's law.
+
+    In 2D the vertical force balance on the liquid of a channel of width D is exact at any Bond
+    number: Δρ g D (h̄ − z*) = 2σ cos θ, with h̄ the liquid area per width and z* the level where
+    the two phases' hydrostatic pressures meet — the same z* for both channels, since their
+    liquids and gases are connected. Hence h̄_gap − h̄_outer = 2σ cos θ / (Δρ g)(1/D_gap −
+    1/D_outer), ``jurin_rel_error``. Meniscus heights at the channel centres (Jurin's law only
+    for D ≪ the capillary length) are reported too. θ of the solids, through ``fluid``; the mean
+    heights are taken over the vertical span that all solids with an angle share (the plates).
+    """
     cr = case.analysis.capillary_rise
-    theta = next(s.contact_angle for s in case.solids if s.contact_angle is not None)
+    plates = [s for s in case.solids if s.contact_angle is not None]
+    theta = plates[0].contact_angle
+    span = (max(s.lower[1] for s in plates), min(s.upper[1] for s in plates))
     d_gap, d_out = cr.gap[1] - cr.gap[0], cr.outer[1] - cr.outer[0]
     h_gap = meniscus_height(snapshot, 0.5 * (cr.gap[0] + cr.gap[1]))
     h_out = meniscus_height(snapshot, 0.5 * (cr.outer[0] + cr.outer[1]))
+    mean_gap = channel_mean_height(snapshot, cr.gap, span)
+    mean_out = channel_mean_height(snapshot, cr.outer, span)
     drho = case.fluid.density - case.second_fluid.density
     g = float(np.hypot(*case.body_force))
     jurin = 2 * case.surface_tension * np.cos(np.radians(theta)) / (drho * g)
     expected = jurin * (1 / d_gap - 1 / d_out)
+    rise = mean_gap - mean_out
     return {"capillary_height_gap": h_gap, "capillary_height_outer": h_out,
-            "capillary_rise": h_gap - h_out, "jurin_rise": float(expected),
-            "jurin_height_gap": float(jurin / d_gap),
-            "jurin_rel_error": float(abs(h_gap - h_out - expected) / abs(expected))}
+            "capillary_mean_height_gap": mean_gap, "capillary_mean_height_outer": mean_out,
+            "capillary_rise": rise, "meniscus_rise": h_gap - h_out,
+            "jurin_rise": float(expected), "jurin_height_gap": float(jurin / d_gap),
+            "jurin_rel_error": float(abs(rise - expected) / abs(expected)),
+            "meniscus_rel_error": float(abs(h_gap - h_out - expected) / abs(expected))}

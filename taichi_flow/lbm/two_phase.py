@@ -204,28 +204,29 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
     return on_side, close
 
 
-def geometric_wall(mask: np.ndarray, angles: dict, red_is_fluid: bool, NX: int, NY: int):
-    """Wall ghost nodes with a contact angle (not corners): side code and cot θ_red."""
+NORMAL_CODES = ((0, 1), (0, -1), (1, 0), (-1, 0))  # code k + 1: inward normal of a flat face
+
+
+def geometric_faces(mask: np.ndarray, angle: np.ndarray, red_is_fluid: bool, nx: int, ny: int,
+                    periodic: tuple[bool, bool]):
+    """Solid nodes with a contact angle on a flat face — exactly one of their four axis
+    neighbours is fluid (periodic sides wrapped) — : code of the inward normal (1-4, see
+    ``NORMAL_CODES``; 0 elsewhere, corners included) and cot θ_red. Walls and solid boxes alike."""
+    NXP, NYP = mask.shape
+    fluid = ~_wrapped(mask != 0, nx, ny, periodic)
+    fluid[nx + 2:, :] = fluid[:, ny + 2:] = False  # alignment padding beyond the ghost ring
+    fluid = np.pad(fluid, 1, constant_values=False)  # outside the padded lattice: no fluid
+    count = np.zeros(mask.shape, dtype=np.int8)
     direction = np.zeros(mask.shape, dtype=np.int8)
-    cot = np.zeros(mask.shape)
-    rows = {"bottom": (1, np.s_[1:NX - 1, 0]), "top": (2, np.s_[1:NX - 1, NY - 1]),
-            "left": (3, np.s_[0, 1:NY - 1]), "right": (4, np.s_[NX - 1, 1:NY - 1])}
-    for side, (code, sl) in rows.items():
-        theta = angles.get(side)
-        if theta is None:
-            continue
-        theta_red = np.radians(theta if red_is_fluid else 180.0 - theta)
-        direction[sl] = np.where(mask[sl] != 0, code, 0)
-        cot[sl] = 1.0 / np.tan(theta_red)
-    return direction, cot
-
-
-def _ghost_ring(NXP: int, NYP: int, NX: int, NY: int) -> np.ndarray:
-    """Mask of the ghost ring (the wall sides) on the padded lattice."""
-    ring = np.zeros((NXP, NYP), dtype=bool)
-    ring[:NX, :NY] = True
-    ring[1:NX - 1, 1:NY - 1] = False
-    return ring
+    for code, (ex, ey) in enumerate(NORMAL_CODES, start=1):
+        neighbour = fluid[1 + ex:1 + ex + NXP, 1 + ey:1 + ey + NYP]
+        count += neighbour
+        direction = np.where(neighbour, code, direction)
+    direction = np.where((mask != 0) & np.isfinite(angle) & (count == 1), direction, 0)
+    theta_red = np.radians(angle if red_is_fluid else 180.0 - angle)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cot = np.where(direction != 0, 1.0 / np.tan(theta_red), 0.0)
+    return direction.astype(np.int8), cot
 
 
 def solid_mask(case, nx: int, ny: int, NXP: int, NYP: int, dx: float):
@@ -380,14 +381,12 @@ class ColourGradientSolver:
             n_boundary_solids = len(nodes)
             boundary_solids_f = ti.Vector.field(2, ti.i32, shape=n_boundary_solids)
             boundary_solids_f.from_numpy(nodes)
-        angles = {side: getattr(case.boundaries, side).contact_angle for side in SIDES}
-        # 'geometric': walls with an angle get the Ding & Spelt ghost value and solid boxes the
-        # re-orientation; 'reorientation': both get the re-orientation
-        geometric = cg.wetting == "geometric" and any(a is not None for a in angles.values())
-        reorient_angle = angle_map.copy()
-        if geometric:
-            reorient_angle[_ghost_ring(NXP, NYP, NX, NY)] = np.nan
-        has_reorientation = bool(np.isfinite(reorient_angle).any())
+        # 'geometric': the flat faces of walls and solid boxes with an angle get the Ding &
+        # Spelt value, their corners the neutral extrapolation; 'reorientation': gradient
+        # re-orientation next to every solid with an angle
+        has_angle = bool(np.isfinite(angle_map).any())
+        geometric = cg.wetting == "geometric" and has_angle
+        has_reorientation = cg.wetting == "reorientation" and has_angle
         if has_reorientation:  # gradient re-orientation targets n1, n2 at solid-adjacent nodes
             self.wet_flag = ti.field(ti.i8, shape=(NXP, NYP))
             self.wet_n = ti.Vector.field(4, real, shape=(NXP, NYP))
@@ -506,22 +505,19 @@ class ColourGradientSolver:
 
         @ti.func
         def geometric_ghost(x, y, d):
-            """Ding & Spelt (2007) wall value: ∂_n ψ = −cot θ_r |∂_t ψ| (θ_r through red)."""
-            fx, fy, nx_, ny_ = x, y, 0, 0  # first fluid node, inward normal
-            if d == 1:
-                fy, ny_ = 1, 1
-            elif d == 2:
-                fy, ny_ = NY - 2, -1
-            elif d == 3:
-                fx, nx_ = 1, 1
-            else:
-                fx, nx_ = NX - 2, -1
+            """Ding & Spelt (2007) value at the solid node (x, y) of a flat face with inward
+            normal code d: ∂_n ψ = −cot θ_r |∂_t ψ| (θ_r through red)."""
+            nx_, ny_ = 0, 0
+            for k in ti.static(range(4)):
+                if d == k + 1:
+                    nx_, ny_ = NORMAL_CODES[k]
+            fx, fy = wrap(x + nx_, y + ny_)  # first fluid node
             centre = psi_f[fx, fy]
             tx, ty = ny_ * ny_, nx_ * nx_  # tangent
             plus = fluid_psi(fx + tx, fy + ty, centre)
             minus = fluid_psi(fx - tx, fy - ty, centre)
-            # imposed on the wall line, half-way between ghost and first fluid node:
-            # (ψ_1 − ψ_ghost)/Δx = cot θ_r |ψ_{+t} − ψ_{−t}|/(2Δx), kept within the pure phases
+            # imposed on the wall line, half-way between solid and first fluid node:
+            # (ψ_1 − ψ_solid)/Δx = cot θ_r |ψ_{+t} − ψ_{−t}|/(2Δx), kept within the pure phases
             # (or ψ_1, where round-off put it just outside them)
             value = centre + 0.5 * wall_cot[x, y] * ti.abs(plus - minus)
             return ti.min(ti.max(1.0, centre), ti.max(ti.min(-1.0, centre), value))
@@ -553,6 +549,17 @@ class ColourGradientSolver:
                     qf = q_r * rr + q_b * rb
                     qx_f[x, y] = qf * ux
                     qy_f[x, y] = qf * uy
+            if ti.static(has_interior):  # before the ring, whose periodic copies read them
+                for k in range(n_boundary_solids):
+                    p = boundary_solids_f[k]
+                    psi_f[p[0], p[1]] = extrapolate_psi(p[0], p[1])
+                    if ti.static(geometric):
+                        d = wall_dir[p[0], p[1]]
+                        if d != 0:
+                            psi_f[p[0], p[1]] = geometric_ghost(p[0], p[1], d)
+                    if ti.static(hermite):
+                        qx_f[p[0], p[1]] = 0.0
+                        qy_f[p[0], p[1]] = 0.0
             for k in range(2 * (NX + NY)):  # ghost ring
                 x, y = 0, 0
                 if k < NX:
@@ -579,13 +586,6 @@ class ColourGradientSolver:
                     if ti.static(hermite):
                         qx_f[x, y] = qx_f[sx, sy]
                         qy_f[x, y] = qy_f[sx, sy]
-            if ti.static(has_interior):
-                for k in range(n_boundary_solids):
-                    p = boundary_solids_f[k]
-                    psi_f[p[0], p[1]] = extrapolate_psi(p[0], p[1])
-                    if ti.static(hermite):
-                        qx_f[p[0], p[1]] = 0.0
-                        qy_f[p[0], p[1]] = 0.0
 
         @ti.kernel
         def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
@@ -654,12 +654,13 @@ class ColourGradientSolver:
             data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
             self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
         if has_reorientation:
-            flag, targets = wetting_targets(mask, reorient_angle, setup.red_is_fluid, nx, ny,
+            flag, targets = wetting_targets(mask, angle_map, setup.red_is_fluid, nx, ny,
                                             self.periodic)
             self.wet_flag.from_numpy(flag)
             self.wet_n.from_numpy(targets.astype(self.np_real))
         if geometric:
-            direction, cot = geometric_wall(mask, angles, setup.red_is_fluid, NX, NY)
+            direction, cot = geometric_faces(mask, angle_map, setup.red_is_fluid, nx, ny,
+                                             self.periodic)
             self.wall_dir.from_numpy(direction)
             self.wall_cot.from_numpy(cot.astype(self.np_real))
         self._initialise, self._rho0, self._padded = initialise, (rho_r0, rho_b0), (NXP, NYP)
