@@ -3,8 +3,8 @@
 # box 10 cm x 6 cm, no-slip top and bottom; two plates 5 mm thick from y = 1 cm to 5 cm (the gas
 # above the channels is connected, so is the liquid below), leaving a 2 cm gap and a 7 cm outer
 # channel (across the periodic seam); 5 mm is two SPH kernel supports at 120 particles across,
-# so that no wall particle sees the fluid on both sides of its plate. Plate faces lie on cell faces (multiples of Δx = 0.5 mm),
-# where the half-way bounce-back puts the wall. The wetting `fluid` starts below y = 2 cm.
+# so that no wall particle sees the fluid on both sides of its plate. Plate faces lie on cell
+# faces (multiples of Δx = 0.5 mm), where the half-way bounce-back puts the wall. The wetting `fluid` starts below y = 2 cm.
 # In 2D the force balance on each channel's liquid is exact at any Bond number:
 # Δρ g D (h̄ − z*) = 2σ cos θ, h̄ the liquid area per width, z* common to both channels, so
 # h̄_gap − h̄_outer = 2σ cos θ / (Δρ g) (1/D_gap − 1/D_outer) = 7.14 mm at θ = 60° (14.3 nodes),

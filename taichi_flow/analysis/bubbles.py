@@ -183,9 +183,19 @@ def meniscus_height(snapshot: dict, x: float) -> float:
     return float(y0 + dy * (j + (below[j] - 0.5) / (below[j] - above[j])))
 
 
-def channel_mean_height(snapshot: dict, x_range, y_range) -> float:
-    """Mean height of ``fluid`` in a vertical channel: y_lo + (area of fluid between the rows
-    inside ``y_range``)/(width of the columns inside ``x_range``), phase clipped to [0, 1]."""
+def channel_mean_height(snapshot: dict, x_range, y_range, density: float) -> float:
+    """Mean height of ``fluid`` (rest density ``density``) in a vertical channel: the lower end
+    of ``y_range`` plus the fluid's area inside the channel over its width. Grid snapshots: the
+    phase (clipped to [0, 1]) summed over the cells inside the ranges; particle snapshots: the
+    volumes m/ρ = ρ0 Δp²/ρ of the ``fluid`` particles inside them."""
+    if snapshot["kind"] == "particles":
+        f = snapshot["fields"]
+        x, y = np.asarray(snapshot["positions"], dtype=np.float64).T
+        inside = (np.asarray(f["kind"]) == 0) & (np.asarray(f["phase"]) >= 0.5) & \
+            (x > x_range[0]) & (x < x_range[1]) & (y > y_range[0]) & (y < y_range[1])
+        area = (density * float(snapshot["spacing"]) ** 2 /
+                np.asarray(f["rho"], dtype=np.float64)[inside]).sum()
+        return float(y_range[0] + area / (x_range[1] - x_range[0]))
     phase = np.clip(np.asarray(snapshot["fields"]["phase"], dtype=np.float64), 0.0, 1.0)
     (x0, y0), (dx, dy) = snapshot["origin"], snapshot["spacing"]
     xc = x0 + dx * np.arange(phase.shape[0])
@@ -214,10 +224,15 @@ def capillary_rise_errors(snapshot: dict, case) -> dict:
     theta = plates[0].contact_angle
     span = (max(s.lower[1] for s in plates), min(s.upper[1] for s in plates))
     d_gap, d_out = cr.gap[1] - cr.gap[0], cr.outer[1] - cr.outer[0]
-    h_gap = meniscus_height(snapshot, 0.5 * (cr.gap[0] + cr.gap[1]))
-    h_out = meniscus_height(snapshot, 0.5 * (cr.outer[0] + cr.outer[1]))
-    mean_gap = channel_mean_height(snapshot, cr.gap, span)
-    mean_out = channel_mean_height(snapshot, cr.outer, span)
+    grid = snapshot
+    if snapshot["kind"] == "particles":
+        from .particles import particle_grid
+
+        grid = particle_grid(snapshot, case.domain.size)
+    h_gap = meniscus_height(grid, 0.5 * (cr.gap[0] + cr.gap[1]))
+    h_out = meniscus_height(grid, 0.5 * (cr.outer[0] + cr.outer[1]))
+    mean_gap = channel_mean_height(snapshot, cr.gap, span, case.fluid.density)
+    mean_out = channel_mean_height(snapshot, cr.outer, span, case.fluid.density)
     drho = case.fluid.density - case.second_fluid.density
     g = float(np.hypot(*case.body_force))
     jurin = 2 * case.surface_tension * np.cos(np.radians(theta)) / (drho * g)

@@ -222,8 +222,8 @@ class ColourGradient(Strict):
     wetting: Literal["geometric", "reorientation"] = Field("geometric", description=(
         "walls with a contact angle: 'reorientation' = the thesis' neutral ψ extrapolation "
         "(eq. 3.12.27) + gradient re-orientation (Xu 2017); 'geometric' sets the wall ψ from "
-        "∂_n ψ = −cot θ |∂_t ψ| on the wall line (Ding & Spelt 2007) instead (solid boxes keep "
-        "the re-orientation)"))
+        "∂_n ψ = −cot θ |∂_t ψ| on the wall line (Ding & Spelt 2007) instead, on the flat faces "
+        "of walls and solid boxes (their corners: the neutral extrapolation)"))
     energy_source: bool = Field(False, description=(
         "include the e-moment term C_1 of the Ba source (eq. 3.12.19); measured to destabilise "
         "density ratios ≥ 100 and to raise the Galilean error, so off by default"))
@@ -443,8 +443,6 @@ class Case(Strict):
             if bc.type == "open" or (bc.type == "wall" and bc.velocity is not None):
                 raise ValueError(f"boundaries.{side}: multiphase SPH supports fixed walls, "
                                  "periodic sides and velocity/pressure buffers")
-        if self.analysis.capillary_rise:
-            raise ValueError("analysis: capillary_rise is not available for multiphase SPH yet")
         if self.analysis.ghia is not None or self.analysis.poiseuille or \
                 self.analysis.hydrostatic or self.analysis.dam_break is not None:
             raise ValueError("analysis: ghia/poiseuille/hydrostatic/dam_break are single-phase "
@@ -516,8 +514,8 @@ class Case(Strict):
         elif self.analysis.laplace or self.analysis.layered_poiseuille or self.analysis.slugs \
                 or self.analysis.rayleigh_taylor or self.analysis.contact_angle:
             raise ValueError("analysis: laplace/layered_poiseuille/slugs need a second_fluid")
-        if self.solids and (self.method != "lbm" or self.second_fluid is None):
-            raise ValueError("solids: implemented for two-phase LBM so far")
+        if self.solids and self.method == "lbm" and self.second_fluid is None:
+            raise ValueError("solids: implemented for two-phase LBM and for SPH")
         if self.analysis.capillary_rise is not None and self.second_fluid is None:
             raise ValueError("analysis.capillary_rise: needs a second_fluid")
         if self.fluid_region is not None:

@@ -8,7 +8,10 @@ pressure (outlet) side adds ``layers`` columns of buffer particles (kinds INLET 
 walls (to the bottom/top walls next to a buffer), so a moving lid spans only the fluid's width
 (a lid running over the corner blocks drags fluid into the side wall: measured in the cavity at
 100², particles crossed the right wall at t = 15 s). The wall line is where LBM's half-way
-bounce-back puts it, so both methods see the same box.
+bounce-back puts it, so both methods see the same box. Lattice sites inside a solid box of the
+case (``solids``) become no-slip wall particles, with the normal of the box face nearest to
+them (pointing into the box): the box is its own wall layers, so a box should be at least two
+kernel supports thick for no wall particle to see the fluid on both of its sides.
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ class ParticleLayout:
     kind: np.ndarray  # (n,) FLUID / NO_SLIP_WALL / SLIP_WALL / INLET / OUTLET
     wall_velocity: np.ndarray  # (n, 2) prescribed wall velocity (0 for fluid)
     wall_normal: np.ndarray  # (n, 2) outward normal of the owning wall (0 for fluid)
+    solid_index: np.ndarray  # (n,) index of the solid box a wall particle is part of, else -1
     bounds: tuple[tuple[float, float], tuple[float, float]]  # box enclosing every particle
 
     @property
@@ -73,8 +77,18 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
             kind[sel] = SLIP_WALL
         velocity[sel] = bc.velocity or (0.0, 0.0)
         normal[sel] = _NORMALS[side]
+    solid_index = np.full(len(ii), -1)
+    for k, box in enumerate(getattr(case, "solids", [])):
+        (x0, y0), (x1, y1) = box.lower, box.upper
+        x, y = pos[:, 0], pos[:, 1]
+        sel = fluid & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
+        depth = np.column_stack([x[sel] - x0, x1 - x[sel], y[sel] - y0, y1 - y[sel]])
+        faces = np.array([(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])
+        kind[sel], normal[sel], solid_index[sel] = NO_SLIP_WALL, faces[depth.argmin(1)], k
+        fluid = fluid & ~sel
     lo = (-ext["left"] * dp, -ext["bottom"] * dp)
     hi = ((nx + ext["right"]) * dp, (ny + ext["top"]) * dp)
     return ParticleLayout(positions=pos[keep], kind=kind[keep].astype(np.int32),
                           wall_velocity=velocity[keep], wall_normal=normal[keep],
+                          solid_index=solid_index[keep],
                           bounds=((lo[0], hi[0]), (lo[1], hi[1])))

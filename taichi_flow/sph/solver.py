@@ -42,15 +42,21 @@ from .surface_tension import make_capillary_tensor
 
 def wall_contact_tension(case, layout, sigma: float) -> np.ndarray:
     """σ^{s,second fluid} = σ cos θ per particle (Young with σ^{s,fluid} = 0, θ through ``fluid``,
-    spec §4 item 9), from the contact angle of the wall a particle belongs to; 0 elsewhere."""
+    spec §4 item 9), from the contact angle of the wall or solid box a particle belongs to; 0
+    elsewhere."""
     out = np.zeros(len(layout.positions))
+    if sigma == 0.0:
+        return out
+    side_walls = (layout.kind != FLUID) & (layout.solid_index < 0)
     for side, normal in (("left", (-1, 0)), ("right", (1, 0)), ("bottom", (0, -1)),
                          ("top", (0, 1))):
         angle = getattr(case.boundaries, side).contact_angle
-        if angle is None or sigma == 0.0:
-            continue
-        mine = (layout.kind != FLUID) & np.all(layout.wall_normal == normal, axis=1)
-        out[mine] = sigma * np.cos(np.radians(angle))
+        if angle is not None:
+            mine = side_walls & np.all(layout.wall_normal == normal, axis=1)
+            out[mine] = sigma * np.cos(np.radians(angle))
+    for k, box in enumerate(case.solids):
+        if box.contact_angle is not None:
+            out[layout.solid_index == k] = sigma * np.cos(np.radians(box.contact_angle))
     return out
 
 

@@ -1,0 +1,34 @@
+# Capillary rise between two vertical plates (thesis §4.3.4), SPH: the same physics as
+# capillary-rise-lbm.yaml (see there: Δρ = 1 kg/m³, periodic 10 cm x 6 cm box, two 5 mm plates
+# from y = 1 to 5 cm, 2 cm gap and 7 cm outer channel, wetting `fluid` below y = 2 cm, θ = 60°).
+# Jurin from the exact 2D force balance on each channel's liquid: h̄_gap − h̄_outer =
+# 2σ cos θ / (Δρ g)(1/D_gap − 1/D_outer) = 7.14 mm, h̄ = the liquid area per width, here the
+# volumes m/ρ of the liquid particles in the channel (`jurin_rel_error`).
+# 60 particles across (Δp = 1 mm), h = 1.5 Δp (the thesis' choice for this case): the plates
+# (5 Δp) are as thick as the 3 mm kernel support plus the first fluid row, so no wall particle
+# sees both of its plate's sides. Plates are wall particles, a third CSF-Π phase with
+# σ^{s,gas} = σ cos θ (sph/surface_tension.py); 20 particles across the gap.
+name: capillary-rise-sph
+description: capillary rise between two plates, Jurin's law, θ = 60°
+method: sph
+domain: {size: [0.1, 0.06]}
+fluid: {density: 2.0, viscosity: 1.0e-4}       # wetting
+second_fluid:
+  density: 1.0
+  viscosity: 2.0e-4
+  regions: [{shape: layer, level: 0.02, above: true}]
+surface_tension: 1.3889e-5
+body_force: [0.0, -0.069444]
+solids:
+  - {lower: [0.0, 0.01], upper: [0.005, 0.05], contact_angle: 60.0}
+  - {lower: [0.025, 0.01], upper: [0.03, 0.05], contact_angle: 60.0}
+boundaries:
+  left: {type: periodic}
+  right: {type: periodic}
+  bottom: {type: wall}
+  top: {type: wall}
+time: {t_end: 60.0}
+reference: {velocity: 0.005, length: 0.02}
+sph: {resolution: 60, h_over_dp: 1.5, background_pressure: 1.0}
+output: {interval: 2.0, frame_quantity: phase, streamlines: false}
+analysis: {capillary_rise: {gap: [0.005, 0.025], outer: [0.03, 0.1]}}
