@@ -135,3 +135,52 @@ def test_self_convergence_order_recovers_second_order():
     ns = [50, 100, 200]
     su, sv = self_convergence_order([snapshot(n) for n in ns], ns, 100)
     assert abs(su - 2.0) < 0.1 and abs(sv - 2.0) < 0.1
+
+
+def _capillary_case(method):
+    from taichi_flow.config import load_case
+
+    return load_case(Path(__file__).resolve().parents[1] / "cases" /
+                     f"capillary-rise-{method}.yaml")
+
+
+def test_capillary_rise_from_mean_heights_ignores_the_meniscus_shape():
+    """Channels filled to z* + J/D (J = 2σ cos θ / (Δρ g)) under zero-mean wavy menisci: the
+    mean-height rise is Jurin's to round-off, while the centre heights are off by the waves."""
+    from taichi_flow.analysis.bubbles import capillary_rise_errors
+
+    case = _capillary_case("lbm")
+    cr = case.analysis.capillary_rise
+    dx, (lx, ly) = 0.0005, case.domain.size
+    xc, yc = (np.arange(round(lx / dx)) + 0.5) * dx, (np.arange(round(ly / dx)) + 0.5) * dx
+    jurin = 2 * case.surface_tension * 0.5 / (1.0 * abs(case.body_force[1]))
+    level = np.full_like(xc, 0.012)  # z*, the level below the plates
+    for (x0, x1), amplitude in ((cr.gap, 0.002), (cr.outer, -0.003)):
+        inside = (xc > x0) & (xc < x1)
+        level[inside] += jurin / (x1 - x0) + amplitude * np.cos(2 * np.pi * (xc[inside] - x0)
+                                                                / (x1 - x0))
+    phase = np.clip((level[:, None] - (yc[None, :] - 0.5 * dx)) / dx, 0.0, 1.0)
+    snap = {"kind": "grid", "origin": (0.5 * dx, 0.5 * dx), "spacing": (dx, dx),
+            "fields": {"phase": phase}}
+    m = capillary_rise_errors(snap, case)
+    assert m["jurin_rise"] == pytest.approx(jurin * (1 / 0.02 - 1 / 0.07))
+    assert m["jurin_rel_error"] < 1e-12
+    assert m["meniscus_rel_error"] > 0.3  # centre heights: −2 mm − 3 mm of waves on 7.1 mm
+
+
+def test_capillary_mean_height_of_particles_counts_their_volumes():
+    """Particle snapshot: the liquid area of a channel is Σ m/ρ = Σ ρ0 Δp²/ρ; a top row with
+    ρ = ρ0/f counts as f of a row."""
+    from taichi_flow.analysis.bubbles import channel_mean_height
+
+    dp, rho0 = 0.001, 2.0
+    xs = (np.arange(20) + 0.5) * dp + 0.005  # the 2 cm gap
+    rows = (np.arange(12) + 0.5) * dp + 0.01  # 12 rows above the plates' bottom
+    x, y = (a.ravel() for a in np.meshgrid(xs, rows, indexing="ij"))
+    rho = np.full(x.shape, rho0)
+    rho[np.isclose(y, rows[-1])] = rho0 / 0.25  # the top row holds a quarter row of liquid
+    snap = {"kind": "particles", "positions": np.column_stack([x, y]), "spacing": dp,
+            "fields": {"kind": np.zeros(x.shape, int), "phase": np.ones(x.shape),
+                       "rho": rho}}
+    h = channel_mean_height(snap, (0.005, 0.025), (0.01, 0.05), rho0)
+    assert h == pytest.approx(0.01 + 11.25 * dp, rel=1e-12)

@@ -196,3 +196,62 @@ def test_droplet_spreads_or_beads_towards_the_contact_angle(tmp_path, angle, low
         "sph.resolution=40", "time.t_end=1.0", f"boundaries.bottom.contact_angle={angle}"])
     m = run(case, tmp_path, progress=False).summary["metrics"]
     assert lower < m["contact_angle_deg"] < upper, m  # from the 90° start towards θ
+
+
+def test_solid_boxes_become_wetting_wall_particles():
+    from taichi_flow.geometry import FLUID, NO_SLIP_WALL, box_particles
+    from taichi_flow.sph.solver import wall_contact_tension
+
+    case = load_case(CASES / "capillary-rise-sph.yaml")
+    s = derive_sph(case)
+    layout = box_particles(case, s.dp, s.nx, s.ny, s.wall_layers)
+    in_box = layout.solid_index >= 0
+    assert in_box.sum() == 2 * 5 * 40  # two plates of 5 x 40 sites at Δp = 1 mm
+    assert (layout.kind[in_box] == NO_SLIP_WALL).all()
+    x, y = layout.positions.T
+    for k, box in enumerate(case.solids):
+        inside = (x > box.lower[0]) & (x < box.upper[0]) & (y > box.lower[1]) & \
+            (y < box.upper[1])
+        assert (layout.solid_index[inside] == k).all()
+        assert not (layout.kind[inside] == FLUID).any()
+    # nearest face: the first row inside the second plate's left face points into the plate
+    row = in_box & np.isclose(x, 0.0255)
+    np.testing.assert_allclose(layout.wall_normal[row], [[1.0, 0.0]] * row.sum())
+    sigma = wall_contact_tension(case, layout, case.surface_tension)
+    np.testing.assert_allclose(sigma[in_box], case.surface_tension * 0.5)
+    assert (sigma[~in_box] == 0).all()  # top and bottom walls are neutral
+
+
+def test_droplet_on_a_solid_box_moves_as_on_a_wall(f64):
+    """A droplet at θ = 60° on a solid box filling the bottom wall_layers rows is the same particle
+    system as on a wall with θ = 60° (box sites = ghost wall sites): fluid positions equal to
+    1e-9 after 40 steps."""
+    from taichi_flow.config import case_from_dict
+    from taichi_flow.sph.solver import SPHSolver
+
+    base = load_case(CASES / "contact-angle-sph.yaml", ["sph.resolution=30"]).model_dump()
+    layers = derive_sph(load_case(CASES / "contact-angle-sph.yaml",
+                                  ["sph.resolution=30"])).wall_layers
+    lift = layers / 30
+    boxed = {**base, "domain": {"size": [1.0, 1.0 + lift]},
+             "boundaries": {**base["boundaries"], "bottom": {"type": "wall"}},
+             "solids": [{"lower": [0.0, 0.0], "upper": [1.0, lift], "contact_angle": 60.0}],
+             "second_fluid": {**base["second_fluid"], "regions": [
+                 {**r, "lower": [r["lower"][0], r["lower"][1] + lift],
+                  "upper": [r["upper"][0], r["upper"][1] + lift]}
+                 for r in base["second_fluid"]["regions"]]},
+             "sph": {**base["sph"], "resolution": 30 + layers}}
+    def fluid_positions(snap):
+        fluid = snap["fields"]["kind"] == 0
+        return snap["positions"][fluid][np.argsort(snap["fields"]["id"][fluid])]
+
+    moved = []
+    for data in (base, boxed):
+        solver = SPHSolver(case_from_dict(data, []))
+        start = fluid_positions(solver.snapshot())
+        solver.step(40)
+        moved.append((start, fluid_positions(solver.snapshot())))
+    (start, on_wall), (_, on_box) = moved
+    assert on_wall.shape == on_box.shape
+    assert np.abs(on_wall - start).max() > 1e-4 * 1 / 30  # the particles have moved
+    np.testing.assert_allclose(on_box - [0.0, lift], on_wall, atol=1e-9)
