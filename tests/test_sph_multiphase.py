@@ -199,7 +199,7 @@ def test_droplet_spreads_or_beads_towards_the_contact_angle(tmp_path, angle, low
 
 
 def test_solid_boxes_become_wetting_wall_particles():
-    from taichi_flow.geometry import FLUID, NO_SLIP_WALL, box_particles
+    from taichi_flow.geometry import FLUID, NO_SLIP_WALL, SLIP_WALL, box_particles
     from taichi_flow.sph.solver import wall_contact_tension
 
     case = load_case(CASES / "capillary-rise-sph.yaml")
@@ -220,6 +220,13 @@ def test_solid_boxes_become_wetting_wall_particles():
     sigma = wall_contact_tension(case, layout, case.surface_tension)
     np.testing.assert_allclose(sigma[in_box], case.surface_tension * 0.5)
     assert (sigma[~in_box] == 0).all()  # top and bottom walls are neutral
+    slippery = load_case(CASES / "capillary-rise-sph.yaml", [
+        "solids=[{lower: [0.0, 0.01], upper: [0.005, 0.05], slip: true}]"])
+    slip_layout = box_particles(slippery, s.dp, s.nx, s.ny, s.wall_layers)
+    assert (slip_layout.kind[slip_layout.solid_index == 0] == SLIP_WALL).all()
+    with pytest.raises(CaseError, match="solids.slip"):
+        load_case(CASES / "capillary-rise-lbm.yaml", [
+            "solids=[{lower: [0.0, 0.01], upper: [0.005, 0.05], slip: true}]"])
 
 
 def test_droplet_on_a_solid_box_moves_as_on_a_wall(f64):

@@ -88,6 +88,9 @@ class Solid(Strict):
     upper: Vector
     contact_angle: float | None = Field(None, gt=0, lt=180, description=(
         "degrees, measured through `fluid`; default 90 (neutral)"))
+    slip: bool = Field(False, description=(
+        "free-slip faces (SPH only): the wall particles mirror the normal velocity of the face "
+        "nearest to them"))
 
     @model_validator(mode="after")
     def _ordered(self):
@@ -516,6 +519,8 @@ class Case(Strict):
             raise ValueError("analysis: laplace/layered_poiseuille/slugs need a second_fluid")
         if self.solids and self.method == "lbm" and self.second_fluid is None:
             raise ValueError("solids: implemented for two-phase LBM and for SPH")
+        if self.method == "lbm" and any(box.slip for box in self.solids):
+            raise ValueError("solids.slip: free-slip solid boxes are implemented for SPH only")
         if self.analysis.capillary_rise is not None and self.second_fluid is None:
             raise ValueError("analysis.capillary_rise: needs a second_fluid")
         if self.fluid_region is not None:

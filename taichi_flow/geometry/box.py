@@ -9,8 +9,8 @@ walls (to the bottom/top walls next to a buffer), so a moving lid spans only the
 (a lid running over the corner blocks drags fluid into the side wall: measured in the cavity at
 100², particles crossed the right wall at t = 15 s). The wall line is where LBM's half-way
 bounce-back puts it, so both methods see the same box. Lattice sites inside a solid box of the
-case (``solids``) become no-slip wall particles, with the normal of the box face nearest to
-them (pointing into the box): the box is its own wall layers, so a box should be at least two
+case (``solids``) become no-slip (or free-slip) wall particles, with the normal of the box face
+nearest to them (pointing into the box): the box is its own wall layers, so a box should be at least two
 kernel supports thick for no wall particle to see the fluid on both of its sides.
 """
 
@@ -84,7 +84,8 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
         sel = fluid & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
         depth = np.column_stack([x[sel] - x0, x1 - x[sel], y[sel] - y0, y1 - y[sel]])
         faces = np.array([(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])
-        kind[sel], normal[sel], solid_index[sel] = NO_SLIP_WALL, faces[depth.argmin(1)], k
+        kind[sel] = SLIP_WALL if box.slip else NO_SLIP_WALL
+        normal[sel], solid_index[sel] = faces[depth.argmin(1)], k
         fluid = fluid & ~sel
     lo = (-ext["left"] * dp, -ext["bottom"] * dp)
     hi = ((nx + ext["right"]) * dp, (ny + ext["top"]) * dp)
