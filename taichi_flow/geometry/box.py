@@ -10,8 +10,8 @@ walls (to the bottom/top walls next to a buffer), so a moving lid spans only the
 100², particles crossed the right wall at t = 15 s). The wall line is where LBM's half-way
 bounce-back puts it, so both methods see the same box. Lattice sites inside a solid box of the
 case (``solids``) become no-slip (or free-slip) wall particles, with the normal of the box face
-nearest to them (pointing into the box): the box is its own wall layers, so a box should be at least two
-kernel supports thick for no wall particle to see the fluid on both of its sides.
+nearest to them (pointing into the box): the box is its own wall layers, so a box should be one
+kernel support plus a row thick for no wall particle to see the fluid on both of its sides.
 """
 
 from __future__ import annotations
