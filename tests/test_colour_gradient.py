@@ -396,6 +396,31 @@ def test_solid_box_face_wets_as_a_wall(f64):
     np.testing.assert_allclose(snaps[1]["u"][above], snaps[0]["u"], atol=1e-12)
 
 
+def test_wetting_droplet_on_a_side_wall_is_the_transposed_floor_droplet(f64):
+    """The lattice is symmetric under x ↔ y: a θ = 60° droplet on the left wall (periodic in y)
+    evolves as the transposed droplet on the bottom wall (periodic in x), to 1e-12."""
+    drop = {**BUBBLE["second_fluid"], "regions": [
+        {"shape": "circle", "centre": [0.5, 0.0], "radius": 0.2}]}
+    wetting, plain, periodic = {"type": "wall", "contact_angle": 60.0}, {"type": "wall"}, \
+        {"type": "periodic"}
+    floor = bubble_case(domain={"size": [1.0, 0.5]}, second_fluid=drop,
+                        boundaries={"left": periodic, "right": periodic, "bottom": wetting,
+                                    "top": plain}, lbm={**BUBBLE["lbm"], "resolution": 16})
+    side = bubble_case(domain={"size": [0.5, 1.0]}, second_fluid={**drop, "regions": [
+        {"shape": "circle", "centre": [0.0, 0.5], "radius": 0.2}]},
+        boundaries={"left": wetting, "right": plain, "bottom": periodic, "top": periodic},
+        lbm={**BUBBLE["lbm"], "resolution": 32})
+    fields = []
+    for case in (floor, side):
+        solver = ColourGradientSolver(case)
+        solver.step(150)
+        fields.append(solver.snapshot()["fields"])
+    assert np.abs(fields[0]["u"]).max() > 1e-4
+    np.testing.assert_allclose(fields[1]["phase"].T, fields[0]["phase"], atol=1e-12)
+    np.testing.assert_allclose(fields[1]["u"].transpose(1, 0, 2)[..., ::-1], fields[0]["u"],
+                               atol=1e-12)
+
+
 @pytest.mark.validation
 def test_contact_angle_droplet_60(tmp_path):
     """Droplet at θ = 60° (measured 61.5° at 8 s; the sweep is benchmarks/contact_angle.py)."""
