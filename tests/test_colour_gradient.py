@@ -330,6 +330,8 @@ def test_wetting_targets_and_geometric_face_values():
     direction, cot = geometric_faces(mask, angle_map, True, NX - 2, NY - 2, (True, False))
     assert direction[1, 0] == 1 and direction[3, NY - 1] == 2
     assert direction[0, 0] == 1  # periodic x: the ghost corner is the wall's periodic image
+    open_sides, _ = geometric_faces(mask, angle_map, True, NX - 2, NY - 2, (False, False))
+    assert open_sides[0, 0] == 0 and open_sides[1, 0] == 1  # open x: the corner is a corner
     assert direction[3, 1] == 1 and direction[4, 1] == 1  # the box's top face
     assert direction[2, 1] == 0 and direction[5, 1] == 0  # its corners: neutral extrapolation
     assert direction[3, 0] == 0  # the wall under the box touches no fluid

@@ -6,14 +6,14 @@ Per step (spec §7.0, A17), two parallel loops over the nodes:
    specular reflection at free-slip walls, modular wrap on periodic axes, Zou–He closure on
    velocity/pressure sides with the mass crossing them counted), ρ_r, ρ_b, u = (Σ f e + F/2)/ρ
    with F = ρ g (Guo), ψ, the correction flux Q = Σ_k (1.8 α_k − 0.8) ρ_k u; then ψ at the
-   solid nodes next to fluid (eq. 3.12.27 extrapolation, or the geometric wetting value on flat
-   walls with a contact angle), copies on periodic sides, zero normal gradient on open sides.
+   solid nodes next to fluid (eq. 3.12.27 extrapolation, or the geometric wetting value on the
+   flat faces of walls and solid boxes with a contact angle), copies on periodic sides, zero
+   normal gradient on open sides.
 2. ``collide``: pull again, S2I4 gradients of ψ and Q, colour-blind MRT collision (rates
    λω_eff, ω_eff; eq. 3.12.17) on Σ_k m^{k,eq}, Ba source C (spec §7.5, C_7 corrected) and Guo
-   force in moment space, wetting (gradient re-orientation next to solid boxes with a contact
-   angle, and next to such walls unless ``wetting`` is 'geometric'), perturbation (surface
-   tension), recolouring; the two colours are written to the other population buffer
-   (ping-pong, no copy kernel).
+   force in moment space, wetting (gradient re-orientation next to solids with a contact angle
+   if ``wetting`` is 'reorientation'), perturbation (surface tension), recolouring; the two
+   colours are written to the other population buffer (ping-pong, no copy kernel).
 
 The q-moment rate follows Ginzburg's "magic" Λ = 3/16 by default instead of the thesis' λω_eff:
 with λω_eff the heavy layer of the ratio-100 layered Poiseuille slips at the wall (profile L2
@@ -210,11 +210,16 @@ NORMAL_CODES = ((0, 1), (0, -1), (1, 0), (-1, 0))  # code k + 1: inward normal o
 def geometric_faces(mask: np.ndarray, angle: np.ndarray, red_is_fluid: bool, nx: int, ny: int,
                     periodic: tuple[bool, bool]):
     """Solid nodes with a contact angle on a flat face — exactly one of their four axis
-    neighbours is fluid (periodic sides wrapped) — : code of the inward normal (1-4, see
-    ``NORMAL_CODES``; 0 elsewhere, corners included) and cot θ_red. Walls and solid boxes alike."""
+    neighbours is an interior fluid node (periodic sides wrapped) — : code of the inward normal
+    (1-4, see ``NORMAL_CODES``; 0 elsewhere, corners included) and cot θ_red. Walls and solid
+    boxes alike."""
     NXP, NYP = mask.shape
     fluid = ~_wrapped(mask != 0, nx, ny, periodic)
     fluid[nx + 2:, :] = fluid[:, ny + 2:] = False  # alignment padding beyond the ghost ring
+    if not periodic[0]:  # ghost columns of open sides are copies written with the wall values
+        fluid[0, :] = fluid[nx + 1, :] = False
+    if not periodic[1]:
+        fluid[:, 0] = fluid[:, ny + 1] = False
     fluid = np.pad(fluid, 1, constant_values=False)  # outside the padded lattice: no fluid
     count = np.zeros(mask.shape, dtype=np.int8)
     direction = np.zeros(mask.shape, dtype=np.int8)
