@@ -118,10 +118,11 @@ def main() -> None:
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     for r in rows:
-        ax.plot(r["t"], r["rise_series"] * 1e3, label=f"{r['run']} ({r['wetting']})")
-    ax.axhline(rows[0]["jurin"] * 1e3, color="k", ls="--", lw=0.8, label="Jurin")
+        ax.plot(r["t"], r["rise_series"] / r["jurin"],
+                label=f"{r['method'].upper()} θ = {r['theta']:g}° ({r['wetting']})")
+    ax.axhline(1.0, color="k", ls="--", lw=0.8, label="Jurin")
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("rise of the gap over the outer channel [mm]")
+    ax.set_ylabel("rise of the gap over the outer channel / Jurin")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.savefig(stem.with_suffix(".png"), dpi=110)
