@@ -21,10 +21,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..config.schema import SIDES
+from .regions import inside_box
 
 FLUID, NO_SLIP_WALL, SLIP_WALL, INLET, OUTLET = 0, 1, 2, 3, 4
 BUFFER_KINDS = {"velocity": INLET, "pressure": OUTLET}
 _NORMALS = {"left": (-1.0, 0.0), "right": (1.0, 0.0), "bottom": (0.0, -1.0), "top": (0.0, 1.0)}
+# normals into a solid box through its left, right, bottom and top face
+_BOX_FACE_NORMALS = np.array([(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])
 
 
 @dataclass(frozen=True)
@@ -78,14 +81,13 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
         velocity[sel] = bc.velocity or (0.0, 0.0)
         normal[sel] = _NORMALS[side]
     solid_index = np.full(len(ii), -1)
-    for k, box in enumerate(getattr(case, "solids", [])):
+    x, y = pos[:, 0], pos[:, 1]
+    for k, box in enumerate(case.solids):
         (x0, y0), (x1, y1) = box.lower, box.upper
-        x, y = pos[:, 0], pos[:, 1]
-        sel = fluid & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
+        sel = fluid & inside_box(box.lower, box.upper, x, y)
         depth = np.column_stack([x[sel] - x0, x1 - x[sel], y[sel] - y0, y1 - y[sel]])
-        faces = np.array([(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])
         kind[sel] = SLIP_WALL if box.slip else NO_SLIP_WALL
-        normal[sel], solid_index[sel] = faces[depth.argmin(1)], k
+        normal[sel], solid_index[sel] = _BOX_FACE_NORMALS[depth.argmin(1)], k
         fluid = fluid & ~sel
     lo = (-ext["left"] * dp, -ext["bottom"] * dp)
     hi = ((nx + ext["right"]) * dp, (ny + ext["top"]) * dp)

@@ -57,6 +57,11 @@ def place_circles(case) -> list[tuple[float, float, float]]:
     return circles
 
 
+def inside_box(lower, upper, x, y) -> np.ndarray:
+    """True where points (x, y) lie in the closed box [lower, upper] (regions, solid boxes)."""
+    return (x >= lower[0]) & (x <= upper[0]) & (y >= lower[1]) & (y <= upper[1])
+
+
 def inside_second_fluid(case, x, y, circles=None) -> np.ndarray:
     """True where points (x, y) start in the second fluid."""
     x, y = np.broadcast_arrays(np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64))
@@ -67,8 +72,7 @@ def inside_second_fluid(case, x, y, circles=None) -> np.ndarray:
         inside |= _separation(x - cx, y - cy, size, periodic) <= r
     for region in case.second_fluid.regions:
         if region.shape == "box":
-            inside |= (x >= region.lower[0]) & (x <= region.upper[0]) & \
-                (y >= region.lower[1]) & (y <= region.upper[1])
+            inside |= inside_box(region.lower, region.upper, x, y)
         elif region.shape == "layer":
             wave = 0.0
             if region.amplitude:

@@ -48,7 +48,7 @@ from ..controls import (
     update_control,
 )
 from ..geometry.disturbance import DisturbanceSignal
-from ..geometry.regions import second_fluid_fraction
+from ..geometry.regions import inside_box, second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
 from .gradient import gradient
@@ -252,8 +252,7 @@ def solid_mask(case, nx: int, ny: int, NXP: int, NYP: int, dx: float):
     yc = (np.arange(ny) + 0.5) * dx
     X, Y = np.meshgrid(xc, yc, indexing="ij")
     for box in case.solids:
-        inside = (X >= box.lower[0]) & (X <= box.upper[0]) & (Y >= box.lower[1]) & \
-            (Y <= box.upper[1])
+        inside = inside_box(box.lower, box.upper, X, Y)
         mask[1:nx + 1, 1:ny + 1][inside] = 1
         if box.contact_angle is not None:
             angle[1:nx + 1, 1:ny + 1][inside] = box.contact_angle
@@ -527,6 +526,21 @@ class ColourGradientSolver:
             value = centre + 0.5 * wall_cot[x, y] * ti.abs(plus - minus)
             return ti.min(ti.max(1.0, centre), ti.max(ti.min(-1.0, centre), value))
 
+        @ti.func
+        def solid_psi(x, y):
+            """ψ of a solid node next to fluid: the wall value on a wetting face, else eq.
+            3.12.27."""
+            value = 0.0
+            if ti.static(geometric):
+                d = wall_dir[x, y]
+                if d != 0:
+                    value = geometric_ghost(x, y, d)
+                else:
+                    value = extrapolate_psi(x, y)
+            else:
+                value = extrapolate_psi(x, y)
+            return value
+
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
@@ -557,11 +571,7 @@ class ColourGradientSolver:
             if ti.static(has_interior):  # before the ring, whose periodic copies read them
                 for k in range(n_boundary_solids):
                     p = boundary_solids_f[k]
-                    psi_f[p[0], p[1]] = extrapolate_psi(p[0], p[1])
-                    if ti.static(geometric):
-                        d = wall_dir[p[0], p[1]]
-                        if d != 0:
-                            psi_f[p[0], p[1]] = geometric_ghost(p[0], p[1], d)
+                    psi_f[p[0], p[1]] = solid_psi(p[0], p[1])
                     if ti.static(hermite):
                         qx_f[p[0], p[1]] = 0.0
                         qy_f[p[0], p[1]] = 0.0
@@ -576,11 +586,7 @@ class ColourGradientSolver:
                 else:
                     x, y = NX - 1, k - 2 * NX - NY
                 if solid[x, y] != 0:
-                    psi_f[x, y] = extrapolate_psi(x, y)
-                    if ti.static(geometric):
-                        d = wall_dir[x, y]
-                        if d != 0:
-                            psi_f[x, y] = geometric_ghost(x, y, d)
+                    psi_f[x, y] = solid_psi(x, y)
                     if ti.static(hermite):
                         qx_f[x, y] = 0.0
                         qy_f[x, y] = 0.0
