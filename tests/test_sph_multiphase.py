@@ -236,9 +236,8 @@ def test_droplet_on_a_solid_box_moves_as_on_a_wall(f64):
     from taichi_flow.config import case_from_dict
     from taichi_flow.sph.solver import SPHSolver
 
-    base = load_case(CASES / "contact-angle-sph.yaml", ["sph.resolution=30"]).model_dump()
-    layers = derive_sph(load_case(CASES / "contact-angle-sph.yaml",
-                                  ["sph.resolution=30"])).wall_layers
+    on_wall_case = load_case(CASES / "contact-angle-sph.yaml", ["sph.resolution=30"])
+    base, layers = on_wall_case.model_dump(), derive_sph(on_wall_case).wall_layers
     lift = layers / 30
     boxed = {**base, "domain": {"size": [1.0, 1.0 + lift]},
              "boundaries": {**base["boundaries"], "bottom": {"type": "wall"}},
