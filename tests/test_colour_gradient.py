@@ -367,6 +367,36 @@ def test_geometric_wall_value_sits_on_the_wall_line(f64):
     np.testing.assert_allclose(snaps[0]["u"], snaps[1]["u"][upper], atol=1e-6)
 
 
+@pytest.mark.parametrize("angle", [30.0, 60.0, 120.0, 150.0])
+def test_geometric_wall_value_continues_a_flat_interface(f64, angle):
+    """A flat tanh interface meeting the wall line at θ_r: the Ding & Spelt value at the solid
+    nodes is the profile's own value there, to round-off, because the condition is imposed on
+    artanh ψ, which is linear across the interface (imposed on ψ itself the value is off by
+    0.037 at 60° and 0.096 at 30° on this profile: the tangential difference, two spacings
+    wide, reads the tanh's slope lower than the half-spacing normal one)."""
+    walls = {"bottom": {"type": "wall", "contact_angle": angle}, "top": {"type": "wall"},
+             "left": {"type": "periodic"}, "right": {"type": "periodic"}}
+    solver = ColourGradientSolver(bubble_case(boundaries=walls))
+    nx, ny = solver.nx, solver.ny
+    theta = math.atan2(1.0, solver.wall_cot.to_numpy()[nx // 2, 0])  # θ through red
+    x = np.arange(1, nx + 1, dtype=float)[:, None]  # padded node coordinates; wall line y = ½
+    k, x0 = 0.6, nx / 2 + 0.5
+
+    def profile(y):
+        return np.tanh(k * (-math.sin(theta) * (x - x0) - math.cos(theta) * (y - 0.5)))
+
+    psi = profile(np.arange(1, ny + 1, dtype=float)[None, :])
+    r0, b0 = solver.setup.rho0
+    share = np.zeros((9, 1, 1))
+    share[0] = 1.0  # all at rest, so that the moments' streaming pull leaves ψ in place
+    solver.set_populations(share * r0 * (1.0 + psi) / 2.0, share * b0 * (1.0 - psi) / 2.0)
+    ghost = solver.fields["psi"].to_numpy()[1:nx + 1, 0]
+    expected = profile(0.0)[:, 0]
+    band = (np.abs(expected) < 0.9) & (np.arange(nx) > 2) & (np.arange(nx) < nx - 3)
+    assert band.sum() >= 3
+    np.testing.assert_allclose(ghost[band], expected[band], atol=1e-9)
+
+
 def test_solid_box_face_wets_as_a_wall(f64):
     """A droplet at θ = 60° on the top face of a solid box that fills the bottom rows evolves
     exactly as the same droplet on a wall with θ = 60° (the Ding & Spelt value on the box face,

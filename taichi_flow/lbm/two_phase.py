@@ -508,9 +508,16 @@ class ColourGradientSolver:
             return ti.select(solid[sx, sy] != 0, fallback, psi_f[sx, sy])
 
         @ti.func
+        def linear_colour(psi):
+            """artanh ψ, ψ kept within ±(1 − 1e-4): the colour field's tanh profile made linear
+            in the distance to the interface."""
+            v = ti.min(ti.max(psi, -1.0 + 1e-4), 1.0 - 1e-4)
+            return 0.5 * ti.log((1.0 + v) / (1.0 - v))
+
+        @ti.func
         def geometric_ghost(x, y, d):
             """Ding & Spelt (2007) value at the solid node (x, y) of a flat face with inward
-            normal code d: ∂_n ψ = −cot θ_r |∂_t ψ| (θ_r through red)."""
+            normal code d: ∂_n ψ = −cot θ_r |∂_t ψ| (θ_r through red), imposed on artanh ψ."""
             nx_, ny_ = 0, 0
             for k in ti.static(range(4)):
                 if d == k + 1:
@@ -518,13 +525,16 @@ class ColourGradientSolver:
             fx, fy = wrap(x + nx_, y + ny_)  # first fluid node
             centre = psi_f[fx, fy]
             tx, ty = ny_ * ny_, nx_ * nx_  # tangent
-            plus = fluid_psi(fx + tx, fy + ty, centre)
-            minus = fluid_psi(fx - tx, fy - ty, centre)
+            plus = linear_colour(fluid_psi(fx + tx, fy + ty, centre))
+            minus = linear_colour(fluid_psi(fx - tx, fy - ty, centre))
             # imposed on the wall line, half-way between solid and first fluid node:
-            # (ψ_1 − ψ_solid)/Δx = cot θ_r |ψ_{+t} − ψ_{−t}|/(2Δx), kept within the pure phases
-            # (or ψ_1, where round-off put it just outside them)
-            value = centre + 0.5 * wall_cot[x, y] * ti.abs(plus - minus)
-            return ti.min(ti.max(1.0, centre), ti.max(ti.min(-1.0, centre), value))
+            # (φ_1 − φ_solid)/Δx = cot θ_r |φ_{+t} − φ_{−t}|/(2Δx) with φ = artanh ψ, which is
+            # linear across a flat tanh interface, so that both differences are exact there
+            # (on ψ itself the wider tangential difference under-reads the slope: 61.6° for 60°)
+            # tanh(artanh ψ_1 + δ) by the addition formula: ψ_1 itself where δ = 0 (θ = 90°)
+            t = ti.tanh(0.5 * wall_cot[x, y] * ti.abs(plus - minus))
+            t = ti.min(ti.max(t, -1.0 + 1e-6), 1.0 - 1e-6)
+            return (centre + t) / (1.0 + centre * t)
 
         @ti.func
         def solid_psi(x, y):
