@@ -455,9 +455,17 @@ def test_wetting_droplet_on_a_side_wall_is_the_transposed_floor_droplet(f64):
 
 @pytest.mark.validation
 def test_contact_angle_droplet_60(tmp_path):
-    """Droplet at θ = 60° (measured 61.6° at 8 s; the sweep is benchmarks/contact_angle.py)."""
+    """Droplet at θ = 60° (measured 60.16° at 8 s; the sweep is benchmarks/contact_angle.py)."""
     summary = _run_case("contact-angle-lbm", tmp_path)
-    assert summary["metrics"]["contact_angle_deg"] == pytest.approx(60.0, abs=3.0)
+    assert summary["metrics"]["contact_angle_deg"] == pytest.approx(60.0, abs=1.0)
+
+
+@pytest.mark.validation
+def test_capillary_rise_60_against_jurin(tmp_path):
+    """Rise between two plates at θ = 60° within 2.5 % of Jurin's law (issue 4; thesis 2.5 %):
+    measured 7.159 mm against 7.143 mm, +0.22 %, at 60 s (720 s here; 30°: +0.07 %)."""
+    summary = _run_case("capillary-rise-lbm", tmp_path)
+    assert summary["metrics"]["jurin_rel_error"] <= 0.025
 
 
 @pytest.mark.validation
