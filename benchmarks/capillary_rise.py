@@ -58,12 +58,21 @@ def table_row(out: Path) -> dict:
     wetting = case.lbm.colour_gradient.wetting if case.method == "lbm" else "CSF-Π wall phase"
     speed = (f"{summary['mlups']:.2f} MLUPS" if case.method == "lbm"
              else f"{summary['particle_steps_per_s']:.3g} particle-steps/s")
+    jurin = 0.0 if abs(m["jurin_rise"]) < 1e-12 else m["jurin_rise"]  # θ = 90°
+
+    def relative(value):
+        return abs(value / jurin - 1) if jurin else None
+
     return {"run": out.name, "method": case.method, "wetting": wetting,
             "theta": case.solids[0].contact_angle, "t": t, "rise_series": rise,
-            "rise": m["capillary_rise"], "jurin": m["jurin_rise"],
-            "error": m["jurin_rel_error"], "meniscus_error": m["meniscus_rel_error"],
+            "rise": m["capillary_rise"], "jurin": jurin,
+            "error": relative(m["capillary_rise"]), "meniscus_error": relative(m["meniscus_rise"]),
             "asymptote": limit, "tau": tau, "t_end": float(t[-1]),
             "wall": summary["wall_time_s"], "speed": speed}
+
+
+def _fmt(value, spec: str) -> str:
+    return "n/a (Jurin 0)" if value is None else format(value, spec)
 
 
 def main() -> None:
@@ -84,7 +93,7 @@ def main() -> None:
     rows = [table_row(out) for out in outs]
     for r in rows:
         print(f"{r['run']}: rise {r['rise'] * 1e3:.3f} mm vs Jurin {r['jurin'] * 1e3:.3f} mm, "
-              f"error {r['error']:.4f} (asymptote {r['asymptote'] * 1e3:.3f} mm), "
+              f"error {_fmt(r['error'], '.4f')} (asymptote {r['asymptote'] * 1e3:.3f} mm), "
               f"{r['wall']:.0f} s")
     command = "python benchmarks/capillary_rise.py " + (
         "--runs " + " ".join(str(o) for o in outs) if args.runs else
@@ -104,12 +113,13 @@ def main() -> None:
              "meniscus error | asymptote [mm] (error) | τ [s] | wall [s] | speed |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        tail = "n/a" if np.isnan(r["asymptote"]) else \
-            f"{r['asymptote'] * 1e3:.3f} ({abs(r['asymptote'] / r['jurin'] - 1):.4f})"
+        tail = "n/a" if np.isnan(r["asymptote"]) else f"{r['asymptote'] * 1e3:.3f}" + (
+            f" ({abs(r['asymptote'] / r['jurin'] - 1):.4f})" if r["jurin"] else "")
         tau = "n/a" if np.isnan(r["tau"]) else f"{r['tau']:.1f}"
         lines.append(f"| {r['run']} | {r['method']} | {r['wetting']} | {r['theta']:g} | "
                      f"{r['t_end']:.0f} | {r['rise'] * 1e3:.3f} | {r['jurin'] * 1e3:.3f} | "
-                     f"{r['error']:.4f} | {r['meniscus_error']:.3f} | {tail} | {tau} | "
+                     f"{_fmt(r['error'], '.4f')} | {_fmt(r['meniscus_error'], '.3f')} | {tail} | "
+                     f"{tau} | "
                      f"{r['wall']:.0f} | {r['speed']} |")
     RESULTS.mkdir(exist_ok=True)
     stem = RESULTS / f"capillary-rise{args.suffix}"
@@ -117,7 +127,7 @@ def main() -> None:
     fig = Figure(figsize=(6, 4), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
-    for r in rows:
+    for r in (r for r in rows if r["jurin"]):  # θ = 90°: Jurin 0, in the table only
         ax.plot(r["t"], r["rise_series"] / r["jurin"],
                 label=f"{r['method'].upper()} θ = {r['theta']:g}° ({r['wetting']})")
     ax.axhline(1.0, color="k", ls="--", lw=0.8, label="Jurin")

@@ -121,6 +121,8 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
     if case.method == "sph":
         metrics["particle_steps_per_s"] = rate
         metrics["mean_neighbours"] = history[-1].get("mean_neighbours") if history else None
+        ratio = history[-1].get("dt_force_ratio") if history else None
+        metrics["dt_force_ratio"] = ratio if ratio is not None and math.isfinite(ratio) else None
     return metrics
 
 

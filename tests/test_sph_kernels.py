@@ -183,7 +183,7 @@ def test_initial_lattice_has_reference_density(f64):
     from taichi_flow.sph.solver import SPHSolver
 
     solver = SPHSolver(sph_case())
-    fluid = solver.state.numpy("kind") == 0
+    fluid = solver.state.numpy("kind") == FLUID
     rho = solver.state.numpy("rho")[fluid]
     assert np.allclose(rho, 1000.0, rtol=1e-12)  # full support everywhere thanks to the walls
     assert np.allclose(solver.state.numpy("p")[fluid], solver.setup.p0, rtol=1e-12)
@@ -286,3 +286,31 @@ def test_moving_wall_gives_couette_profile(f64):
     pts = np.column_stack([np.full_like(y, 0.375), y])
     u = shepard_sample(solver.snapshot(), pts, "u")[:, 0]
     assert relative_l2(u, y) < 0.02
+
+
+def test_run_keeps_its_largest_acceleration_against_the_force_limit(f64):
+    """The kernel keeps max |a| of the fluid over every step; a run whose forces outgrow the
+    constant Δt (0.25 √(h/|a|) < Δt, eq. 2.6.5) stops with a diagnosis. Here the body-force
+    limit nearly binds (c = 1.25 √(g h)) and the viewer's gravity control doubles g."""
+    from taichi_flow.geometry import FLUID
+    from taichi_flow.sph.solver import SPHSolver
+
+    h = 2.0 / 16
+    walls = {s: {"type": "wall"} for s in ("left", "right", "bottom", "top")}
+    case = sph_case(f"sph.sound_speed={1.25 * math.sqrt(9.81 * h)}", "sph.resolution=16",
+                    "sph.max_mach=2.0", boundaries=walls, body_force=[0.0, -9.81],
+                    fluid={"density": 1000.0, "viscosity": 1.0e-3})
+    solver = SPHSolver(case, live=True)
+    solver.step(1)
+    fluid = solver.state.numpy("kind") == FLUID
+    first = np.linalg.norm(solver.state.numpy("a")[fluid], axis=1).max()
+    assert solver.max_acceleration == pytest.approx(first, rel=1e-12)
+    solver.step(1)
+    assert solver.max_acceleration >= first
+    assert solver.force_dt_ratio(solver.max_acceleration) == pytest.approx(
+        0.25 * math.sqrt(h / solver.max_acceleration) / solver.dt)
+    assert solver.stability_problem() is None  # |a| ≈ g: 1.25 × Δt
+    solver.set_control("gravity_y", -2.0 * 9.81)
+    solver.step(1)
+    problem = solver.stability_problem()
+    assert problem is not None and "eq. 2.6.5" in problem and "step 3" in problem

@@ -235,12 +235,16 @@ def capillary_rise_errors(snapshot: dict, case) -> dict:
     mean_out = channel_mean_height(snapshot, cr.outer, span, case.fluid.density)
     drho = case.fluid.density - case.second_fluid.density
     g = float(np.hypot(*case.body_force))
-    jurin = 2 * case.surface_tension * np.cos(np.radians(theta)) / (drho * g)
+    cos = 0.0 if theta == 90.0 else float(np.cos(np.radians(theta)))
+    jurin = 2 * case.surface_tension * cos / (drho * g)
     expected = jurin * (1 / d_gap - 1 / d_out)
     rise = mean_gap - mean_out
+
+    def relative(value):  # none at θ = 90°, where Jurin's rise is 0
+        return float(abs(value - expected) / abs(expected)) if expected != 0.0 else None
+
     return {"capillary_height_gap": h_gap, "capillary_height_outer": h_out,
             "capillary_mean_height_gap": mean_gap, "capillary_mean_height_outer": mean_out,
             "capillary_rise": rise, "meniscus_rise": h_gap - h_out,
             "jurin_rise": float(expected), "jurin_height_gap": float(jurin / d_gap),
-            "jurin_rel_error": float(abs(rise - expected) / abs(expected)),
-            "meniscus_rel_error": float(abs(h_gap - h_out - expected) / abs(expected))}
+            "jurin_rel_error": relative(rise), "meniscus_rel_error": relative(h_gap - h_out)}

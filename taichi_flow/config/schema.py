@@ -225,8 +225,9 @@ class ColourGradient(Strict):
     wetting: Literal["geometric", "reorientation"] = Field("geometric", description=(
         "walls with a contact angle: 'reorientation' = the thesis' neutral ψ extrapolation "
         "(eq. 3.12.27) + gradient re-orientation (Xu 2017); 'geometric' sets the wall ψ from "
-        "∂_n ψ = −cot θ |∂_t ψ| on the wall line (Ding & Spelt 2007) instead, on the flat faces "
-        "of walls and solid boxes (their corners: the neutral extrapolation)"))
+        "∂_n ψ = −cot θ |∂_t ψ| on the wall line (Ding & Spelt 2007) instead, imposed on "
+        "artanh ψ (exact on a flat tanh interface), on the flat faces of walls and solid boxes "
+        "(their corners: the neutral extrapolation)"))
     energy_source: bool = Field(False, description=(
         "include the e-moment term C_1 of the Ba source (eq. 3.12.19); measured to destabilise "
         "density ratios ≥ 100 and to raise the Galilean error, so off by default"))

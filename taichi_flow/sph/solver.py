@@ -17,7 +17,7 @@ import taichi as ti
 
 from .. import backend
 from ..config.schema import SIDES
-from ..config.sph_params import derive_sph
+from ..config.sph_params import DT_BODY_FORCE, derive_sph
 from ..controls import (
     constant_or_live,
     gravity_controls,
@@ -148,6 +148,8 @@ class SPHSolver:
         kind, theta, vol, rho, p, m, a, nb, L = st.kind, st.theta, st.vol, st.rho, st.p, st.m, \
             st.a, st.neighbours, st.L
         drho = st.drho if self.continuity else None
+        # largest |a|² of the fluid since the host last read it (the force limit, eq. 2.6.5)
+        self._max_acc2 = max_acc2 = ti.field(real, shape=())
 
         mass_fluid = setup.mass
 
@@ -214,6 +216,7 @@ class SPHSolver:
                 if kind[i] == FLUID:
                     acc, rate, count = accelerations(i)
                     a[i] = acc + acceleration()
+                    ti.atomic_max(max_acc2[None], a[i].norm_sqr())
                     if ti.static(not summation):
                         drho[i] = rate
                     nb[i] = count
@@ -323,6 +326,8 @@ class SPHSolver:
             self.pool.reset(n)
         self._fluid_state(n)
         self.steps, self.time = 0, 0.0
+        self._max_acc2[None] = 0.0
+        self.max_acceleration = 0.0
         self._host_cache = None
 
     def _wall_scale(self) -> float:
@@ -358,6 +363,19 @@ class SPHSolver:
             self.steps += 1
         self.time = self.steps * self.dt
         self._host_cache = None
+        self._read_max_acceleration()
+
+    def _read_max_acceleration(self) -> None:
+        """``max_acceleration``: the largest |a| of a fluid particle so far in the run (the
+        kernel keeps the maximum of its steps; read once per step() call)."""
+        self.max_acceleration = math.sqrt(max(float(self._max_acc2[None]), 0.0))
+
+    def force_dt_ratio(self, acceleration: float) -> float:
+        """The force limit 0.25 √(h/|a|) of eq. 2.6.5 with a measured |a|, over the constant Δt:
+        below 1 the step is too long for the forces the run produced."""
+        if acceleration <= 0.0:
+            return math.inf
+        return DT_BODY_FORCE * math.sqrt(self.setup.h / acceleration) / self.dt
 
     def profile(self, n: int) -> dict:
         """Advance n steps with each pass launched and synchronised on its own; seconds per pass.
@@ -376,6 +394,7 @@ class SPHSolver:
             self.steps += 1
         self.time = self.steps * self.dt
         self._host_cache = None
+        self._read_max_acceleration()
         return seconds
 
     @property
@@ -445,6 +464,8 @@ class SPHSolver:
                    if self.two_phase else {}),
                 **(self._buffer_diagnostics(d) if self.pool is not None else {}),
                 "mean_neighbours": float(d["neighbours"][fluid].mean()) if self.steps else None,
+                "max_acceleration": self.max_acceleration,
+                "dt_force_ratio": self.force_dt_ratio(self.max_acceleration),
                 "front_x": float(d["x"][fluid][:, 0].max()) + 0.5 * self.setup.dp
                 if finite else math.nan,
                 "finite": finite}
@@ -466,10 +487,12 @@ class SPHSolver:
 
     @property
     def series_columns(self) -> list[str]:
-        """Extra series.csv columns of this solver (the buffer check of open channels)."""
+        """Extra series.csv columns of this solver: the run's max |a| and its force limit over
+        Δt; the buffer check of open channels."""
+        names = ["max_acceleration", "dt_force_ratio"]
         if self.pool is None:
-            return []
-        names = ["particles", "fluid_particles", "outlet_p_ratio", "inlet_u_ratio_fluid"]
+            return names
+        names += ["particles", "fluid_particles", "outlet_p_ratio", "inlet_u_ratio_fluid"]
         if self.case.boundaries.left.second_fluid_velocity is not None:
             names.append("inlet_u_ratio_second_fluid")
         return names
@@ -495,6 +518,11 @@ class SPHSolver:
             if bad.any():
                 k = int(np.argmax(bad))
                 return f"{name} is NaN/Inf at {where}, first particle id {d['pid'][k]}; {knobs}"
+        ratio = self.force_dt_ratio(self.max_acceleration)
+        if ratio < 1.0:
+            return (f"the fluid reached |a| = {self.max_acceleration:.4g} m/s², whose force limit "
+                    f"0.25 √(h/|a|) (eq. 2.6.5) is {ratio:.3f} of the constant Δt, by {where}; "
+                    f"{knobs}")
         speed = np.sqrt((d["u"][fluid] ** 2).sum(axis=1))
         mach = speed / self.setup.c
         if mach.max() > s.max_mach:
