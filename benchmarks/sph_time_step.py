@@ -1,4 +1,4 @@
-"""Does an SPH run need a variable time step? The constant Δt against the limits measured in the run.
+"""Does an SPH run need a variable time step? Its constant Δt against the limits it measured.
 
 The solver takes one Δt for the whole run, the minimum of the acoustic, viscous, body-force and
 surface-tension limits (config/sph_params.py, thesis eq. 2.6.4-2.6.5 and 4.2.7). A variable step

@@ -8,6 +8,7 @@ import taichi as ti
 from conftest import sph_case
 
 from taichi_flow.config.sph_params import derive_sph, sound_speed_terms
+from taichi_flow.geometry import FLUID
 from taichi_flow.sph.kernels import (
     KERNELS,
     kernel_gradient_factor,
@@ -292,7 +293,6 @@ def test_run_keeps_its_largest_acceleration_against_the_force_limit(f64):
     """The kernel keeps max |a| of the fluid over every step; a run whose forces outgrow the
     constant Δt (0.25 √(h/|a|) < Δt, eq. 2.6.5) stops with a diagnosis. Here the body-force
     limit nearly binds (c = 1.25 √(g h)) and the viewer's gravity control doubles g."""
-    from taichi_flow.geometry import FLUID
     from taichi_flow.sph.solver import SPHSolver
 
     h = 2.0 / 16
