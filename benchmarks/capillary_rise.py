@@ -107,8 +107,8 @@ def main() -> None:
              "of the interface at the channel centres.",
              "- asymptote: A of rise ≈ A − B e^{−t/τ} fitted to the increments of the last half "
              "of the outputs (n/a where they are not monotone): where the run was heading.",
-             "- targets: issue 4 and 5 within 4 % of Jurin at θ = 60° (thesis, 50k nodes / "
-             "particles: LBM 2.5 %, SPH 5 %)", "",
+             "- targets at θ = 60°: issue 4 (LBM) within 2.5 % of Jurin, issue 5 (SPH) within "
+             "4 % (thesis, 50k nodes / particles: LBM 2.5 %, SPH 5 %)", "",
              "| run | method | wetting | θ [°] | t [s] | rise [mm] | Jurin [mm] | error | "
              "meniscus error | asymptote [mm] (error) | τ [s] | wall [s] | speed |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
