@@ -148,7 +148,7 @@ class SPHSolver:
         kind, theta, vol, rho, p, m, a, nb, L = st.kind, st.theta, st.vol, st.rho, st.p, st.m, \
             st.a, st.neighbours, st.L
         drho = st.drho if self.continuity else None
-        # largest |a|² of the fluid since the host last read it (the force limit, eq. 2.6.5)
+        # largest |a|² of a fluid particle over the run (the force limit, eq. 2.6.5)
         self._max_acc2 = max_acc2 = ti.field(real, shape=())
 
         mass_fluid = setup.mass
