@@ -45,9 +45,11 @@ DEFAULT_CASES = {
 }
 
 
-def max_mach(series: Path) -> float:
+def max_speed(series: Path) -> float:
+    """Largest max |u| of the fluid over the outputs of a run."""
     with series.open() as fh:
-        values = [float(r["mach"]) for r in csv.DictReader(fh) if r["mach"] not in ("", "inf")]
+        values = [float(r["max_speed"]) for r in csv.DictReader(fh)
+                  if r["max_speed"] not in ("", "inf")]
     return max(values) if values else math.nan
 
 
@@ -61,7 +63,8 @@ def measure(name: str, overrides: list[str]) -> dict:
         result = run(case, Path(tmp) / name, progress=False)
         wall = time.perf_counter() - t0
         summary = result.summary
-        mach = max_mach(Path(tmp) / name / "series.csv")
+        # the acoustic limit takes the largest sound speed (the light phase's with two fluids)
+        mach = max_speed(Path(tmp) / name / "series.csv") / max(setup.c_phase)
     diag = summary["diagnostics"]
     return {"case": name, "overrides": " ".join(overrides) or "—", "status": summary["status"],
             "dt": setup.dt, "binding": binding, "t": summary["simulated_time_s"],
@@ -98,7 +101,7 @@ def main() -> None:
         "- force limit / Δt = 0.25 √(h / max|a|) / Δt: what a variable step would allow for the "
         "forces the run produced (< 1: the run stops with a diagnosis); acoustic factor "
         "1/(1 + Ma_max): the acoustic step with c + |u|max over the one with c (Ma over the "
-        "outputs).",
+        "outputs, against the largest phase sound speed, the one the acoustic limit uses).",
         "",
         "| case | overrides | status | Δt [s] | binding limit | t [s] | steps | max \\|a\\| [m/s²] "
         "| force limit / Δt | Ma max | acoustic factor | wall [s] |",
