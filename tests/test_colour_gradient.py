@@ -463,7 +463,7 @@ def test_contact_angle_droplet_60(tmp_path):
 @pytest.mark.validation
 def test_capillary_rise_60_against_jurin(tmp_path):
     """Rise between two plates at θ = 60° within 2.5 % of Jurin's law (issue 4; thesis 2.5 %):
-    measured 7.159 mm against 7.143 mm, +0.22 %, at 60 s (720 s here; 30°: +0.07 %); the
+    measured 7.159 mm against 7.143 mm, +0.22 %, at 60 s (412 s here; 30°: +0.07 %); the
     rise settles at +1.55 % by 120 s."""
     summary = _run_case("capillary-rise-lbm", tmp_path)
     assert summary["metrics"]["jurin_rel_error"] <= 0.025
