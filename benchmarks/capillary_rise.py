@@ -58,15 +58,10 @@ def table_row(out: Path) -> dict:
     wetting = case.lbm.colour_gradient.wetting if case.method == "lbm" else "CSF-Π wall phase"
     speed = (f"{summary['mlups']:.2f} MLUPS" if case.method == "lbm"
              else f"{summary['particle_steps_per_s']:.3g} particle-steps/s")
-    jurin = 0.0 if abs(m["jurin_rise"]) < 1e-12 else m["jurin_rise"]  # θ = 90°
-
-    def relative(value):
-        return abs(value / jurin - 1) if jurin else None
-
     return {"run": out.name, "method": case.method, "wetting": wetting,
             "theta": case.solids[0].contact_angle, "t": t, "rise_series": rise,
-            "rise": m["capillary_rise"], "jurin": jurin,
-            "error": relative(m["capillary_rise"]), "meniscus_error": relative(m["meniscus_rise"]),
+            "rise": m["capillary_rise"], "jurin": m["jurin_rise"],  # 0 at θ = 90°: errors None
+            "error": m["jurin_rel_error"], "meniscus_error": m["meniscus_rel_error"],
             "asymptote": limit, "tau": tau, "t_end": float(t[-1]),
             "wall": summary["wall_time_s"], "speed": speed}
 

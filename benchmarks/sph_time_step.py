@@ -19,6 +19,8 @@ import argparse
 import csv
 import math
 import platform
+import shlex
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -94,7 +96,7 @@ def main() -> None:
         "# SPH: the constant time step against the limits each run measured",
         "",
         f"- date {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, command "
-        f"`python benchmarks/sph_time_step.py {' '.join(_quoted(a) for a in _argv())}`",
+        f"`python benchmarks/sph_time_step.py {shlex.join(sys.argv[1:])}`",
         "- Δt = min of the constant limits (acoustic 0.25 h/c, viscous 0.125 h²/ν_max, body force "
         "0.25 √(h/|g|), surface tension 0.25 √(ρ_light h³/(2πσ))); max |a| = the largest "
         "acceleration of a fluid particle over every step of the run (kernel maximum).",
@@ -115,14 +117,6 @@ def main() -> None:
     path.write_text("\n".join(lines) + "\n")
     print(f"wrote {path}")
 
-
-def _argv() -> list[str]:
-    import sys
-    return sys.argv[1:]
-
-
-def _quoted(arg: str) -> str:
-    return arg if arg and all(c.isalnum() or c in "-_=./" for c in arg) else repr(arg)
 
 
 if __name__ == "__main__":
