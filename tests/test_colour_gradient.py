@@ -270,6 +270,16 @@ def test_layered_poiseuille_density_ratio_100(tmp_path):
     assert summary["metrics"]["profile_l2"] < 0.02
 
 
+@pytest.mark.validation
+def test_static_bubble_density_and_viscosity_ratio_1000_at_100(tmp_path):
+    """(1000, 1000) bubble at 100², settled (12 s): Laplace within 1 % (measured 0.80 %, 50 s)."""
+    summary = _run_case("static-bubble-1000-1000-lbm", tmp_path, "lbm.resolution=100")
+    m = summary["metrics"]
+    assert m["laplace_rel_error"] < 0.01
+    assert m["bubble_radius"] == pytest.approx(0.33 / math.sqrt(math.pi), rel=0.02)
+    assert summary["lbm"]["tau"][0] == pytest.approx(summary["lbm"]["tau"][1])
+
+
 def _channel_case(**extra):
     data = {
         "name": "channel-test", "method": "lbm", "domain": {"size": [4.0, 1.0]},
