@@ -19,7 +19,10 @@ boundaries:
   right: {type: periodic}
   bottom: {type: periodic}
   top: {type: periodic}
-time: {t_end: 1.0}                 # the light phase's c is 31.6 × the heavy one's: 31× the steps
+# t_end = 12 s: the viscous–capillary time μ_h R/σ is 9.6 s; at 1 s the bubble is still relaxing
+# (6.5 % at 60², static-bubble-sph-1000-1000.md), at 12 s 0.22 % (static-bubble-sph-1000-12s.md).
+# The light phase's c is 31.6 × the heavy one's: 31× the steps of a one-phase run.
+time: {t_end: 12.0}
 reference: {velocity: 0.01, length: 0.33}   # static case: only sets the Mach check
 sph: {resolution: 60, h_over_dp: 2.0, background_pressure: 1.0}
 output: {interval: 0.25, frame_quantity: phase, streamlines: false}
