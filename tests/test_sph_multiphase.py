@@ -99,6 +99,14 @@ def test_static_bubble_5_2_at_60(tmp_path):
 
 
 @pytest.mark.validation
+def test_static_bubble_1000_1000_settled_at_60(tmp_path):
+    """(1000, 1000) at 60², 12 s (μ_h R/σ = 9.6 s): measured 0.22 % (6.5 % at 1 s), 278 s."""
+    case = load_case(CASES / "static-bubble-1000-1000-sph.yaml", QUICK)
+    m = run(case, tmp_path, progress=False).summary["metrics"]
+    assert m["laplace_rel_error"] < 0.02, m
+
+
+@pytest.mark.validation
 def test_layered_poiseuille_density_ratio_5(tmp_path):
     case = load_case(CASES / "layered-poiseuille-sph.yaml", QUICK)
     m = run(case, tmp_path, progress=False).summary["metrics"]
