@@ -217,7 +217,10 @@ class ColourGradient(Strict):
     delta: float = Field(0.1, gt=0, lt=1, description="ψ half-width of the ω interpolation")
     rate_ratio: float = Field(0.8, gt=0, le=1.5, description="λ: s_0..6 = λ ω_eff (eq. 3.12.17)")
     galilean_correction: bool = Field(True, description=(
-        "Hermite-corrected equilibrium + source term (Ba 2016, eqs. 3.12.18–3.12.20)"))
+        "Hermite-corrected equilibrium + source term (Ba 2016, eqs. 3.12.18–3.12.20), "
+        "ν_k = c_sk²(τ_k − ½); off: the Reis & Phillips equilibrium (eq. 3.12.10), ν = (τ − ½)/3 "
+        "in every phase, so equal kinematic viscosities share one τ at any density ratio "
+        "(cases/static-bubble-1000-1000-lbm.yaml)"))
     q_rate: Literal["magic", "lambda"] = Field("magic", description=(
         "rate of the q_x, q_y moments: 'magic' sets (1/ω − ½)(1/s_q − ½) = 3/16 so half-way "
         "bounce-back walls sit exactly half-way for any τ (Ginzburg 2008); 'lambda' is the "
