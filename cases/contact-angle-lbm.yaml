@@ -1,8 +1,9 @@
 # Droplet on a wall (thesis §4.3.3, Fig. 4.31): a 0.33 m x 0.165 m rectangle of `fluid` on the
 # bottom wall relaxes to a circular cap whose angle is set by the wetting condition (default
 # `lbm.colour_gradient.wetting: geometric`, the Ding & Spelt value on artanh ψ). Density and
-# viscosity ratio 1, 100 x 100 nodes; σ and ν as the (1, 1) static bubble (La = 15). The angle is measured through the droplet (`fluid`); the second fluid
-# fills the rest of the box (three boxes around the droplet). Top wall neutral (90°).
+# viscosity ratio 1, 100 x 100 nodes; σ and ν as the (1, 1) static bubble (La = 15). The angle is
+# measured through the droplet (`fluid`); the second fluid fills the rest of the box (three boxes
+# around the droplet). Top wall neutral (90°).
 name: contact-angle-lbm
 description: droplet on a wall relaxing to the prescribed contact angle
 method: lbm
