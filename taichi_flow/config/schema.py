@@ -136,6 +136,10 @@ class Boundary(Strict):
     interface_disturbance: InterfaceDisturbance | None = Field(None, description=(
         "two-phase velocity inlet: the second_fluid_span edges move by a random signal, the "
         "inlet disturbance that seeds interfacial waves"))
+    ramp_time: float = Field(0.0, ge=0.0, le=1.0e4, description=(
+        "velocity side: s; the imposed velocities rise as ½(1 − cos πt/ramp_time) from 0 "
+        "(a soft start; an impulsive inlet sends a pressure wave ρ c u into the pipe, which "
+        "rings between inlet and outlet)"))
     backflow: Literal["allow", "block"] = Field("allow", description=(
         "pressure side: 'block' closes a node to inflow while its normal velocity points into "
         "the domain (stops a leaving bubble from drawing the outlet back in)"))
@@ -174,6 +178,8 @@ class Boundaries(Strict):
             if bc.interface_disturbance is not None and bc.second_fluid_span is None:
                 raise ValueError(f"boundaries.{side}.interface_disturbance: needs "
                                  "second_fluid_span (a two-phase velocity inlet)")
+            if bc.ramp_time > 0 and bc.type != "velocity":
+                raise ValueError(f"boundaries.{side}.ramp_time: only with type 'velocity'")
             if bc.backflow != "allow" and bc.type != "pressure":
                 raise ValueError(f"boundaries.{side}.backflow: only with type 'pressure'")
             if bc.slip and bc.type != "wall":

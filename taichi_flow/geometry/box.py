@@ -4,12 +4,18 @@ Fluid sites sit at ((i + ½)Δp, (j + ½)Δp) inside the domain (and inside ``fl
 wall side adds ``layers`` rows of dummy particles at (k + ½)Δp outside the wall line (Adami
 convention, spec seed-sph §4 item 10). Periodic and open sides add none. A velocity (inlet) or
 pressure (outlet) side adds ``layers`` columns of buffer particles (kinds INLET / OUTLET, thesis
-§4.2) and the walls along it run on over the buffer. Corner blocks belong to the left/right
-walls (to the bottom/top walls next to a buffer), so a moving lid spans only the fluid's width
-(a lid running over the corner blocks drags fluid into the side wall: measured in the cavity at
-100², particles crossed the right wall at t = 15 s). The wall line is where LBM's half-way
-bounce-back puts it, so both methods see the same box. Lattice sites inside a solid box of the
-case (``solids``) become no-slip (or free-slip) wall particles, with the normal of the box face
+§4.2) and the walls along it run on over the buffer. Behind a velocity inlet the rows between the
+walls (buffers and fluid) are sheared: row j moves along x by ({jG} − ½)Δp with G = (3 − √5)/2,
+so that the inlet particles of one column cross x = 0 one row at a time, spread evenly over the
+column period Δp/u, not all together (a whole column converting at once made the fluid particle
+count in the thesis' check band jump by one column, and the heavy phase's mean inlet velocity
+spike by up to 40 %, measured in the two-phase check). A sheared square lattice keeps its number
+density (Wendland C2, h = 2Δp: 1.5·10⁻⁶ relative). Corner blocks belong to the left/right walls
+(to the bottom/top walls next to a buffer), so a moving lid spans only the fluid's width (a lid
+running over the corner blocks drags fluid into the side wall: measured in the cavity at 100²,
+particles crossed the right wall at t = 15 s). The wall line is where LBM's half-way bounce-back
+puts it, so both methods see the same box. Lattice sites inside a solid box of the case
+(``solids``) become no-slip (or free-slip) wall particles, with the normal of the box face
 nearest to them (pointing into the box): the box is its own wall layers, so a box should be one
 kernel support plus a row thick for no wall particle to see the fluid on both of its sides.
 """
@@ -25,6 +31,7 @@ from .regions import inside_box
 
 FLUID, NO_SLIP_WALL, SLIP_WALL, INLET, OUTLET = 0, 1, 2, 3, 4
 BUFFER_KINDS = {"velocity": INLET, "pressure": OUTLET}
+INLET_ROW_SHEAR = (3.0 - 5.0**0.5) / 2.0  # G: row offsets {jG} spread evenly over [0, 1)
 _NORMALS = {"left": (-1.0, 0.0), "right": (1.0, 0.0), "bottom": (0.0, -1.0), "top": (0.0, 1.0)}
 # normals into a solid box through its left, right, bottom and top face
 _BOX_FACE_NORMALS = np.array([(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])
@@ -54,6 +61,9 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
     j = np.arange(-ext["bottom"], ny + ext["top"])
     ii, jj = (a.ravel() for a in np.meshgrid(i, j, indexing="ij"))
     pos = np.column_stack([(ii + 0.5) * dp, (jj + 0.5) * dp])
+    if b.left.type == "velocity":
+        rows = (jj >= 0) & (jj < ny)
+        pos[rows, 0] += ((jj[rows] * INLET_ROW_SHEAR) % 1.0 - 0.5) * dp
     inside = (ii >= 0) & (ii < nx) & (jj >= 0) & (jj < ny)
     owner = np.full(ii.shape, "", dtype=object)
     owner[jj < 0], owner[jj >= ny] = "bottom", "top"

@@ -1,4 +1,5 @@
-"""Inlet interface disturbance: the second_fluid_span of a velocity inlet moved in time.
+"""Inlet time signals: the soft-start ramp of a velocity side and the interface disturbance
+(the second_fluid_span of a velocity inlet moved in time).
 
 Experiments never feed a pipe a perfectly flat interface, and a convectively unstable stratified
 flow only shows its waves (and their growth into slugs) within the pipe length if something seeds
@@ -13,7 +14,17 @@ sat on the comb's 1.0 Hz line for two seeds). Edges at the side's ends stay ther
 clipped to the side).
 """
 
+import math
+
 import numpy as np
+
+
+def ramp_factor(t: float, ramp_time: float) -> float:
+    """½(1 − cos πt/T) for t < T = ramp_time, then 1 (1 throughout for T = 0): the factor on a
+    velocity side's velocities, smooth in u and in du/dt at t = T."""
+    if t >= ramp_time:
+        return 1.0
+    return 0.5 * (1.0 - math.cos(math.pi * max(t, 0.0) / ramp_time))
 
 
 class DisturbanceSignal:

@@ -33,6 +33,7 @@ class SideSpec:
     density: float = 1.0  # lattice density imposed by a pressure side
     fullway: bool = False  # wall realised by a layer of solid nodes
     block_backflow: bool = False  # pressure side closed to inflow (u_n = 0 while u_n > 0)
+    ramped: bool = False  # velocity side whose velocity is scaled by a run-time factor
 
 
 def wall_term(i: int, velocity: tuple) -> float:
@@ -41,11 +42,12 @@ def wall_term(i: int, velocity: tuple) -> float:
 
 
 def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, real,
-                    wall_scale=None):
+                    wall_scale=None, inlet_scale=None):
     """Return ``(is_solid, solid_update, pull_boundary, open_boundary, has_fullway)``.
 
     ``wall_scale``: None, or a 0-D field multiplying every moving wall's velocity at run time
-    (live controls).
+    (live controls). ``inlet_scale``: a field over SIDES whose entry multiplies the velocity of
+    each ``ramped`` velocity side (the soft-start ramp).
     """
     NX, NY = nx_total, ny_total
     per_x, per_y = sides["left"].kind == "periodic", sides["bottom"].kind == "periodic"
@@ -145,6 +147,7 @@ def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, re
         u_n = spec.velocity[0] * nx_ + spec.velocity[1] * ny_
         u_t = spec.velocity[0] * tx + spec.velocity[1] * ty
         velocity_side = spec.kind == "velocity"
+        ramped, side_index = spec.ramped, SIDES.index(side)
 
         @ti.func
         def close(f, rho, un, ut):
@@ -164,7 +167,10 @@ def make_boundaries(sides: dict[str, SideSpec], nx_total: int, ny_total: int, re
                 if ti.static(weight[i] != 0.0):
                     known += weight[i] * f[i]
             if ti.static(velocity_side):
-                f = close(f, known / (1.0 - u_n), u_n, u_t)
+                un, ut = ti.cast(u_n, real), ti.cast(u_t, real)
+                if ti.static(ramped):
+                    un, ut = un * inlet_scale[side_index], ut * inlet_scale[side_index]
+                f = close(f, known / (1.0 - un), un, ut)
             else:
                 rho, un = spec.density, 1.0 - known / spec.density
                 if ti.static(spec.block_backflow):  # inward u_n > 0: inflow

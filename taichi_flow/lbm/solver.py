@@ -23,6 +23,7 @@ from .. import backend
 from ..config.schema import SIDES
 from ..config.units import derive
 from ..controls import gravity_controls, update_control, wall_speed_control
+from ..geometry.disturbance import ramp_factor
 from . import lattice
 from .boundaries import SideSpec, make_boundaries
 from .collision import make_collide
@@ -62,7 +63,8 @@ class LBMSolver:
             dens = u.pressure_to_lattice_density(bc.pressure) if bc.pressure is not None else 1.0
             sides[name] = SideSpec(kind=bc.type, velocity=vel, density=dens,
                                    fullway=bc.type == "wall" and case.lbm.bounce_back == "fullway",
-                                   block_backflow=bc.backflow == "block")
+                                   block_backflow=bc.backflow == "block",
+                                   ramped=bc.type == "velocity" and bc.ramp_time > 0)
         self.sides = sides
         pad = {s: int(sides[s].fullway) for s in SIDES}
         self.offset = (pad["left"], pad["bottom"])
@@ -93,8 +95,13 @@ class LBMSolver:
             self._live_wall_scale = ti.field(real, shape=())
             self._live_wall_scale[None] = 1.0
         collide, moments = make_collide(case.lbm.collision, omega, rates, force, real)
+        # soft-start ramps of velocity sides: side -> ramp time (s), factors in a field
+        self._ramps = {s: getattr(case.boundaries, s).ramp_time for s in SIDES
+                       if sides[s].ramped}
+        self._inlet_scale = ti.field(real, shape=len(SIDES)) if self._ramps else None
+        self._ramping = False
         is_solid, solid_update, pull_boundary, open_boundary, has_fullway = make_boundaries(
-            sides, NX, NY, real, self._live_wall_scale)
+            sides, NX, NY, real, self._live_wall_scale, self._inlet_scale)
 
         self.f = [ti.field(real, shape=(9, NXP, NYP)) for _ in range(2)]
         self.rho = ti.field(real, shape=(NXP, NYP))
@@ -191,6 +198,15 @@ class LBMSolver:
         self._macroscopic(self.f[self._cur])
         self.steps, self.time = 0, 0.0
         self._fields_cache = None
+        self._set_ramp(0.0)
+
+    def _set_ramp(self, t: float) -> None:
+        """The velocity sides' ramp factors at time t; ``_ramping`` while any is below 1."""
+        if not self._ramps:
+            return
+        factors = [ramp_factor(t, self._ramps.get(s, 0.0)) for s in SIDES]
+        self._inlet_scale.from_numpy(np.array(factors, dtype=self.np_real))
+        self._ramping = min(factors) < 1.0
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
@@ -218,9 +234,19 @@ class LBMSolver:
         return self.f[self._cur].to_numpy()[:, :NX, :NY].astype(np.float64)
 
     def step(self, n: int = 1) -> None:
-        """Advance n time steps (two per kernel launch); macroscopic fields are up to date after."""
-        if n <= 0:
-            return
+        """Advance n time steps (two per kernel launch); macroscopic fields are up to date after.
+
+        While a velocity side ramps up, its factor is set before every launch (at the launch's
+        first step)."""
+        while n > 0 and self._ramping:
+            self._set_ramp((self.steps + 1) * self.dt)
+            chunk = min(n, 2)
+            self._advance(chunk)
+            n -= chunk
+        if n > 0:
+            self._advance(n)
+
+    def _advance(self, n: int) -> None:
         a, b = self.f[self._cur], self.f[1 - self._cur]
         pairs, odd = divmod(n, 2)
         for k in range(pairs):

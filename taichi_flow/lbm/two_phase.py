@@ -47,7 +47,7 @@ from ..controls import (
     inlet_scale_control,
     update_control,
 )
-from ..geometry.disturbance import DisturbanceSignal
+from ..geometry.disturbance import DisturbanceSignal, ramp_factor
 from ..geometry.regions import inside_box, second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -69,10 +69,12 @@ def _index(e) -> int:
 warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "_index"')
 
 
-def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.ndarray:
+def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int,
+               t: float = math.inf) -> np.ndarray:
     """(u_x, u_y, red mass fraction, u_x, u_y of the second fluid) in lattice units on the nodes
-    of velocity sides; the first three follow the inlet phase map (unused on a disturbed side,
-    whose phase map is evaluated in the kernel), the last two are the second fluid's velocity."""
+    of velocity sides at time t (the velocities times the side's ramp factor); the first three
+    follow the inlet phase map (unused on a disturbed side, whose phase map is evaluated in the
+    kernel), the last two are the second fluid's velocity."""
     data = np.zeros((NXP, NYP, 5))
     for side in SIDES:
         bc = getattr(case.boundaries, side)
@@ -84,8 +86,9 @@ def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.n
         second = np.zeros(count, dtype=bool)
         if bc.second_fluid_span is not None:
             second = (coord >= bc.second_fluid_span[0]) & (coord <= bc.second_fluid_span[1])
-        u_first = np.array([units.velocity_to_lattice(v) for v in bc.velocity])
-        u_second = np.array([units.velocity_to_lattice(v) for v in
+        ramp = ramp_factor(t, bc.ramp_time)
+        u_first = np.array([units.velocity_to_lattice(v) * ramp for v in bc.velocity])
+        u_second = np.array([units.velocity_to_lattice(v) * ramp for v in
                              (bc.second_fluid_velocity or bc.velocity)])
         red = ~second if setup.red_is_fluid else second
         # a disturbed side mixes the two velocities in the kernel: u_first everywhere here
@@ -671,9 +674,7 @@ class ColourGradientSolver:
 
         self._moments, self._collide = moments, collide
         self.solid.from_numpy(mask)
-        if open_sides:
-            data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
-            self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
+        self._ramping = False  # a velocity side still ramping up: open_data rewritten per step
         if has_reorientation:
             flag, targets = wetting_targets(mask, angle_map, setup.red_is_fluid, nx, ny,
                                             self.periodic)
@@ -702,20 +703,31 @@ class ColourGradientSolver:
         self._initialise(self.f[0][self._cur], self.f[1][self._cur], as_real(x_red * rho_r0),
                          as_real((1.0 - x_red) * rho_b0), as_real(ux0), as_real(uy0))
         self.steps, self.time = 0, 0.0
+        if self.open_sides:
+            self._write_inlet_data(0.0)
         self._move_inlet_spans()
         self._update_moments()
         self._fields_cache = None
 
+    def _write_inlet_data(self, t: float) -> None:
+        """open_data at time t: the inlet velocities times their ramp factor and the live
+        inlet_scale (the inlet phase map kept)."""
+        data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny, t)
+        control = self.controls.get("inlet_scale")
+        if control is not None:
+            data[..., (0, 1, 3, 4)] *= control.value
+        self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
+        self._ramping = any(ramp_factor(t, getattr(self.case.boundaries, side).ramp_time) < 1.0
+                            for side in self.open_sides)
+
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
-        control = update_control(self.controls, name, value)
+        update_control(self.controls, name, value)
         if name.startswith("gravity_"):
             acc = [self.controls[f"gravity_{a}"].value for a in "xy"]
             self._live_gravity[None] = [self.units.acceleration_to_lattice(a) for a in acc]
         else:  # inlet_scale: both phases' inlet velocities, the inlet phase map kept
-            data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny)
-            data[..., (0, 1, 3, 4)] *= control.value
-            self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
+            self._write_inlet_data(self.steps * self.dt)
 
     def _pair(self, which: int):
         return self.f[0][which], self.f[1][which]
@@ -730,6 +742,8 @@ class ColourGradientSolver:
     def step(self, n: int = 1) -> None:
         """Advance n steps; macroscopic fields match the populations afterwards."""
         for _ in range(n):
+            if self._ramping:  # the ramp factor of this step's inflow
+                self._write_inlet_data((self.steps + 1) * self.dt)
             self._collide(*self._pair(self._cur), *self._pair(1 - self._cur))
             self._cur = 1 - self._cur
             self.steps += 1

@@ -17,7 +17,8 @@ Buffers of ``layers`` columns (≥ κh) sit left of x = 0 (inlet, kind INLET) an
   inside the buffers"). With an interface disturbance the inlet's phase map moves: every step
   each inlet particle takes the phase, mass and velocity of the span of that instant at its
   height, so a row of the buffer always moves as one (no particle overtakes another) and the
-  fluid entering at x = 0 follows the span as the LBM's inlet nodes do.
+  fluid entering at x = 0 follows the span as the LBM's inlet nodes do. With a soft start
+  (``ramp_time``) every inlet particle's velocity is the ramp factor times its phase's.
 
 Each step ends with :meth:`BufferPool.transfer` (one kernel): an inlet particle that crossed
 x = 0 becomes fluid and a copy of it, moved back by the buffer width, takes its place (the inlet
@@ -108,11 +109,12 @@ class BufferPool:
     SAMPLES = 10  # time steps in the thesis' "normalized average" (§4.2)
 
     def __init__(self, state, length: float, width: float, dp: float, support: float,
-                 inlet_phases=None):
-        """``inlet_phases``: (mass per phase, inlet velocity per phase) for a disturbed inlet,
-        whose particles take their phase from the span passed to :meth:`transfer`."""
+                 inlet_velocity, phase_masses=None, ramped: bool = False):
+        """``inlet_velocity``: the inlet velocity of each phase; ``phase_masses``: the mass of
+        each phase for a disturbed inlet, whose particles take their phase from the span passed
+        to :meth:`transfer`; ``ramped``: the inlet velocities follow the factor passed to it."""
         self.state = state
-        self.inlet_phases = inlet_phases
+        self.inlet_velocity, self.phase_masses, self.ramped = inlet_velocity, phase_masses, ramped
         capacity = state.capacity
         self.count = ti.field(ti.i32, ())  # live particles after the last transfer
         self.next_id = ti.field(ti.i32, ())
@@ -135,11 +137,12 @@ class BufferPool:
         self.flux.fill(0.0)
         self.samples.fill(0.0)
 
-    def transfer(self, n: int, step: int, span: tuple[float, float] = (0.0, 0.0)) -> int:
+    def transfer(self, n: int, step: int, span: tuple[float, float] = (0.0, 0.0),
+                 scale: float = 1.0) -> int:
         """Apply the buffer transitions to particles 0..n-1 and sample the boundary check at
         this step; returns the new live count. ``span``: the second fluid's inlet span now (a
-        disturbed inlet only)."""
-        self._transfer(n, step % self.SAMPLES, span[0], span[1])
+        disturbed inlet only); ``scale``: the inlet ramp factor now (a ramped inlet only)."""
+        self._transfer(n, step % self.SAMPLES, span[0], span[1], scale)
         return int(self.count[None])
 
     def boundary_means(self) -> tuple[float, float, float]:
@@ -165,29 +168,31 @@ class BufferPool:
         dead, holes, movers, tally = self._dead, self._holes, self._movers, self._tally
         samples = self.samples
         end, outlet_from = length + width, length - support
-        disturbed = self.inlet_phases is not None
-        (m0, m1), (u0, u1) = self.inlet_phases or ((0.0, 0.0), ((0.0, 0.0), (0.0, 0.0)))
-        u_first, u_second = ti.Vector(u0), ti.Vector(u1)
+        disturbed, ramped = self.phase_masses is not None, self.ramped
+        m0, m1 = self.phase_masses or (0.0, 0.0)
+        u_first, u_second = (ti.Vector(u) for u in self.inlet_velocity)
         rho_field, theta = st.rho, st.theta
 
         @ti.kernel
-        def transfer(n: ti.i32, slot: ti.i32, s0: ti.f64, s1: ti.f64):
+        def transfer(n: ti.i32, slot: ti.i32, s0: ti.f64, s1: ti.f64, scale: ti.f64):
             count[None] = n
             for k in range(3):
                 tally[k] = 0
             for i in range(n):  # conversions and inlet spawns (appended after n)
                 k, xi = kind[i], x[i][0]
                 dead[i] = 0
-                if ti.static(disturbed):  # the inlet phase map of this instant, row by row
+                if ti.static(disturbed or ramped):  # the inlet of this instant, row by row
                     if k == INLET:
-                        second = x[i][1] >= s0 and x[i][1] < s1
-                        phase[i] = ti.select(second, 1, 0)
-                        m[i] = ti.select(second, m1, m0)
-                        rho_field[i] = m[i] * theta[i]
+                        second = phase[i] == 1
+                        if ti.static(disturbed):  # the phase map
+                            second = x[i][1] >= s0 and x[i][1] < s1
+                            phase[i] = ti.select(second, 1, 0)
+                            m[i] = ti.select(second, m1, m0)
+                            rho_field[i] = m[i] * theta[i]
                         if second:
-                            wall_u[i] = u_second
+                            wall_u[i] = scale * u_second
                         else:
-                            wall_u[i] = u_first
+                            wall_u[i] = scale * u_first
                 if k == INLET:
                     if xi >= 0.0:
                         j = ti.atomic_add(count[None], 1)

@@ -25,7 +25,7 @@ from ..controls import (
     wall_speed_control,
 )
 from ..geometry import FLUID, INLET, OUTLET, box_particles
-from ..geometry.disturbance import DisturbanceSignal
+from ..geometry.disturbance import DisturbanceSignal, ramp_factor
 from ..geometry.regions import inside_second_fluid
 from .boundaries import make_wall_update
 from .buffers import BufferPool, make_buffer_motion, make_outlet_update
@@ -88,6 +88,7 @@ class SPHSolver:
         n = len(layout.positions)
         self.n_fluid = layout.n_fluid
         self.open_channel = b.left.type == "velocity"  # inlet/outlet buffers (sph/buffers.py)
+        self.ramp_time = b.left.ramp_time if self.open_channel else 0.0
         self.n_wall = int(np.count_nonzero((layout.kind != FLUID) & (layout.kind != INLET)
                                            & (layout.kind != OUTLET)))
         self.two_phase = case.second_fluid is not None
@@ -174,9 +175,10 @@ class SPHSolver:
             self.disturbance = None if left.interface_disturbance is None else \
                 DisturbanceSignal(left.interface_disturbance, left.second_fluid_span,
                                      lengths[1])
-            inlet_phases = None if self.disturbance is None else (
-                setup.mass_phase, (left.velocity, left.second_fluid_velocity or left.velocity))
-            self.pool = BufferPool(st, lengths[0], width, setup.dp, setup.support, inlet_phases)
+            self.pool = BufferPool(
+                st, lengths[0], width, setup.dp, setup.support,
+                (left.velocity, left.second_fluid_velocity or left.velocity),
+                None if self.disturbance is None else setup.mass_phase, left.ramp_time > 0)
             self.outlet_pressure = setup.p0 + b.right.pressure  # p^p, absolute
             theta_out = tait_density(setup.rho0, setup.B, setup.gamma,
                                      b.right.pressure) / setup.mass  # Θ^p of p^p
@@ -307,7 +309,9 @@ class SPHSolver:
         if case.initial_profile == "parabolic":
             eta = layout.positions[:, 1:2] / case.domain.size[1]
             u_init = u_init * 4.0 * eta * (1.0 - eta)
-        wall_u = layout.wall_velocity * self._wall_scale() + self.buffer_velocity
+        inlet_u = self.buffer_velocity * np.where(layout.kind == INLET,
+                                                  ramp_factor(0.0, self.ramp_time), 1.0)[:, None]
+        wall_u = layout.wall_velocity * self._wall_scale() + inlet_u
         u0 = np.where(fluid[:, None], u_init, wall_u)
         rho = np.full(n, setup.rho0)
         mass = np.asarray(setup.mass_phase)[self.phase]  # m_α = ρ0_α / Θ_lattice (walls: fluid's)
@@ -357,9 +361,11 @@ class SPHSolver:
             damping = relax if self.steps * self.dt < settle else 1.0
             self._advance(self.state.n, self.dt, int(self.steps == 0), damping)
             if self.pool is not None:
+                t_next = (self.steps + 1) * self.dt
                 span = (0.0, 0.0) if self.disturbance is None else \
-                    self.disturbance.span_at((self.steps + 1) * self.dt)
-                self.state.n = self.pool.transfer(self.state.n, self.steps, span)
+                    self.disturbance.span_at(t_next)
+                self.state.n = self.pool.transfer(self.state.n, self.steps, span,
+                                                  ramp_factor(t_next, self.ramp_time))
             self.steps += 1
         self.time = self.steps * self.dt
         self._host_cache = None
