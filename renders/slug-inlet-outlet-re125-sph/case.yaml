@@ -4,7 +4,7 @@ method: sph
 backend:
   arch: auto
   precision: f64
-  threads: null
+  threads: 1
 domain:
   size:
   - 10.0
@@ -55,6 +55,7 @@ boundaries:
       - 4.0
       modes: 64
       seed: 0
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   right:
@@ -65,6 +66,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: block
     contact_angle: null
   bottom:
@@ -75,6 +77,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   top:
@@ -85,6 +88,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
 initial_velocity:
@@ -113,6 +117,7 @@ sph:
   interface_correction: null
   capillary_sound_speed: with_density_variation
   background_pressure: 1.0
+  tension_pressure_floor: 2.5
   clamp_negative_pressure: false
   eta: 0.01
   kernel_correction: false
