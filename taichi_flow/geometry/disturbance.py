@@ -27,6 +27,11 @@ def ramp_factor(t: float, ramp_time: float) -> float:
     return 0.5 * (1.0 - math.cos(math.pi * max(t, 0.0) / ramp_time))
 
 
+def side_ramp_factors(boundaries, sides, t: float) -> list[float]:
+    """The ramp factor of each side in ``sides`` at time t (1 for a side without a ramp)."""
+    return [ramp_factor(t, getattr(boundaries, side).ramp_time) for side in sides]
+
+
 class DisturbanceSignal:
     """δ(t) of a case's ``interface_disturbance`` block and the displaced span."""
 

@@ -23,7 +23,7 @@ from .. import backend
 from ..config.schema import SIDES
 from ..config.units import derive
 from ..controls import gravity_controls, update_control, wall_speed_control
-from ..geometry.disturbance import ramp_factor
+from ..geometry.disturbance import side_ramp_factors
 from . import lattice
 from .boundaries import SideSpec, make_boundaries
 from .collision import make_collide
@@ -95,10 +95,9 @@ class LBMSolver:
             self._live_wall_scale = ti.field(real, shape=())
             self._live_wall_scale[None] = 1.0
         collide, moments = make_collide(case.lbm.collision, omega, rates, force, real)
-        # soft-start ramps of velocity sides: side -> ramp time (s), factors in a field
-        self._ramps = {s: getattr(case.boundaries, s).ramp_time for s in SIDES
-                       if sides[s].ramped}
-        self._inlet_scale = ti.field(real, shape=len(SIDES)) if self._ramps else None
+        # soft-start ramps of velocity sides: one factor per side in a field
+        ramps = any(spec.ramped for spec in sides.values())
+        self._inlet_scale = ti.field(real, shape=len(SIDES)) if ramps else None
         self._ramping = False
         is_solid, solid_update, pull_boundary, open_boundary, has_fullway = make_boundaries(
             sides, NX, NY, real, self._live_wall_scale, self._inlet_scale)
@@ -202,9 +201,9 @@ class LBMSolver:
 
     def _set_ramp(self, t: float) -> None:
         """The velocity sides' ramp factors at time t; ``_ramping`` while any is below 1."""
-        if not self._ramps:
+        if self._inlet_scale is None:
             return
-        factors = [ramp_factor(t, self._ramps.get(s, 0.0)) for s in SIDES]
+        factors = side_ramp_factors(self.case.boundaries, SIDES, t)
         self._inlet_scale.from_numpy(np.array(factors, dtype=self.np_real))
         self._ramping = min(factors) < 1.0
 

@@ -47,7 +47,7 @@ from ..controls import (
     inlet_scale_control,
     update_control,
 )
-from ..geometry.disturbance import DisturbanceSignal, ramp_factor
+from ..geometry.disturbance import DisturbanceSignal, side_ramp_factors
 from ..geometry.regions import inside_box, second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -69,12 +69,10 @@ def _index(e) -> int:
 warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "_index"')
 
 
-def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int,
-               t: float = math.inf) -> np.ndarray:
+def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int) -> np.ndarray:
     """(u_x, u_y, red mass fraction, u_x, u_y of the second fluid) in lattice units on the nodes
-    of velocity sides at time t (the velocities times the side's ramp factor); the first three
-    follow the inlet phase map (unused on a disturbed side, whose phase map is evaluated in the
-    kernel), the last two are the second fluid's velocity."""
+    of velocity sides; the first three follow the inlet phase map (unused on a disturbed side,
+    whose phase map is evaluated in the kernel), the last two are the second fluid's velocity."""
     data = np.zeros((NXP, NYP, 5))
     for side in SIDES:
         bc = getattr(case.boundaries, side)
@@ -86,9 +84,8 @@ def inlet_data(case, setup, units, NXP: int, NYP: int, nx: int, ny: int,
         second = np.zeros(count, dtype=bool)
         if bc.second_fluid_span is not None:
             second = (coord >= bc.second_fluid_span[0]) & (coord <= bc.second_fluid_span[1])
-        ramp = ramp_factor(t, bc.ramp_time)
-        u_first = np.array([units.velocity_to_lattice(v) * ramp for v in bc.velocity])
-        u_second = np.array([units.velocity_to_lattice(v) * ramp for v in
+        u_first = np.array([units.velocity_to_lattice(v) for v in bc.velocity])
+        u_second = np.array([units.velocity_to_lattice(v) for v in
                              (bc.second_fluid_velocity or bc.velocity)])
         red = ~second if setup.red_is_fluid else second
         # a disturbed side mixes the two velocities in the kernel: u_first everywhere here
@@ -113,7 +110,7 @@ def side_crossing(side: str) -> tuple[list[int], list[int]]:
 
 
 def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data,
-                hermite: bool, span=None):
+                hermite: bool, span=None, ramp=None):
     """(on_side(x, y), close(fr, fb, x, y)) for one velocity or pressure side.
 
     Zou & He on the colour-blind populations with inward normal n and tangent t (thesis eqs.
@@ -145,6 +142,7 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
     fixed = {"left": 1, "right": nx, "bottom": 1, "top": ny}[side]
     axis_x = side in ("left", "right")
     disturbed = velocity and span is not None
+    ramped, side_index = velocity and bc.ramp_time > 0, SIDES.index(side)
     block = bc.backflow == "block"
     red_is_fluid = setup.red_is_fluid
 
@@ -176,6 +174,8 @@ def make_zou_he(side: str, boundaries, setup, units, nx: int, ny: int, open_data
                 ux, uy = (1.0 - c) * d[0] + c * d[3], (1.0 - c) * d[1] + c * d[4]
                 xr = 1.0 - c if ti.static(red_is_fluid) else c
                 yr = xr * rho_r0 / (xr * rho_r0 + (1.0 - xr) * rho_b0)
+            if ti.static(ramped):  # the soft start: a factor per side
+                ux, uy = ux * ramp[side_index], uy * ramp[side_index]
             un = ux * n[0] + uy * n[1]
             ut = ux * t[0] + uy * t[1]
             rho = known / (1.0 - un)
@@ -459,8 +459,13 @@ class ColourGradientSolver:
         open_flux = self.open_flux if open_sides else None
         crossing = [side_crossing(side) for side in open_sides]
         open_data = self.open_data if open_sides else None
+        ramps = any(getattr(case.boundaries, side).type == "velocity"
+                    and getattr(case.boundaries, side).ramp_time > 0 for side in open_sides)
+        self._inlet_ramp = ti.field(real, shape=len(SIDES)) if ramps else None
+        self._ramping = False  # a velocity side still ramping up: factors set every step
         closures = [make_zou_he(side, case.boundaries, setup, self.units, nx, ny, open_data,
-                                hermite, self._disturbed.get(side, (None,))[0])
+                                hermite, self._disturbed.get(side, (None,))[0],
+                                self._inlet_ramp)
                     for side in open_sides]
 
         @ti.func
@@ -674,7 +679,9 @@ class ColourGradientSolver:
 
         self._moments, self._collide = moments, collide
         self.solid.from_numpy(mask)
-        self._ramping = False  # a velocity side still ramping up: open_data rewritten per step
+        if open_sides:
+            data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
+            self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
         if has_reorientation:
             flag, targets = wetting_targets(mask, angle_map, setup.red_is_fluid, nx, ny,
                                             self.periodic)
@@ -703,22 +710,26 @@ class ColourGradientSolver:
         self._initialise(self.f[0][self._cur], self.f[1][self._cur], as_real(x_red * rho_r0),
                          as_real((1.0 - x_red) * rho_b0), as_real(ux0), as_real(uy0))
         self.steps, self.time = 0, 0.0
-        if self.open_sides:
-            self._write_inlet_data(0.0)
+        self._set_ramp(0.0)
         self._move_inlet_spans()
         self._update_moments()
         self._fields_cache = None
 
-    def _write_inlet_data(self, t: float) -> None:
-        """open_data at time t: the inlet velocities times their ramp factor and the live
-        inlet_scale (the inlet phase map kept)."""
-        data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny, t)
+    def _write_inlet_data(self) -> None:
+        """open_data: the inlet velocities times the live inlet_scale (phase map kept)."""
+        data = inlet_data(self.case, self.setup, self.units, *self._padded, self.nx, self.ny)
         control = self.controls.get("inlet_scale")
         if control is not None:
             data[..., (0, 1, 3, 4)] *= control.value
         self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
-        self._ramping = any(ramp_factor(t, getattr(self.case.boundaries, side).ramp_time) < 1.0
-                            for side in self.open_sides)
+
+    def _set_ramp(self, t: float) -> None:
+        """The velocity sides' ramp factors at time t; ``_ramping`` while any is below 1."""
+        if self._inlet_ramp is None:
+            return
+        factors = side_ramp_factors(self.case.boundaries, SIDES, t)
+        self._inlet_ramp.from_numpy(np.array(factors, dtype=self.np_real))
+        self._ramping = min(factors) < 1.0
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
@@ -727,7 +738,7 @@ class ColourGradientSolver:
             acc = [self.controls[f"gravity_{a}"].value for a in "xy"]
             self._live_gravity[None] = [self.units.acceleration_to_lattice(a) for a in acc]
         else:  # inlet_scale: both phases' inlet velocities, the inlet phase map kept
-            self._write_inlet_data(self.steps * self.dt)
+            self._write_inlet_data()
 
     def _pair(self, which: int):
         return self.f[0][which], self.f[1][which]
@@ -742,8 +753,8 @@ class ColourGradientSolver:
     def step(self, n: int = 1) -> None:
         """Advance n steps; macroscopic fields match the populations afterwards."""
         for _ in range(n):
-            if self._ramping:  # the ramp factor of this step's inflow
-                self._write_inlet_data((self.steps + 1) * self.dt)
+            if self._ramping:  # the ramp factors of this step's inflow
+                self._set_ramp((self.steps + 1) * self.dt)
             self._collide(*self._pair(self._cur), *self._pair(1 - self._cur))
             self._cur = 1 - self._cur
             self.steps += 1
