@@ -18,6 +18,8 @@ import math
 
 import numpy as np
 
+from ..config.schema import SIDES
+
 
 def ramp_factor(t: float, ramp_time: float) -> float:
     """½(1 − cos πt/T) for t < T = ramp_time, then 1 (1 throughout for T = 0): the factor on a
@@ -27,9 +29,12 @@ def ramp_factor(t: float, ramp_time: float) -> float:
     return 0.5 * (1.0 - math.cos(math.pi * max(t, 0.0) / ramp_time))
 
 
-def side_ramp_factors(boundaries, sides, t: float) -> list[float]:
-    """The ramp factor of each side in ``sides`` at time t (1 for a side without a ramp)."""
-    return [ramp_factor(t, getattr(boundaries, side).ramp_time) for side in sides]
+def load_side_ramps(field, boundaries, t: float, dtype) -> bool:
+    """Write each side's ramp factor at time t into ``field`` (one entry per SIDES, 1 for a side
+    without a ramp); True while any is below 1."""
+    factors = [ramp_factor(t, getattr(boundaries, side).ramp_time) for side in SIDES]
+    field.from_numpy(np.array(factors, dtype=dtype))
+    return min(factors) < 1.0
 
 
 class DisturbanceSignal:

@@ -23,7 +23,7 @@ from .. import backend
 from ..config.schema import SIDES
 from ..config.units import derive
 from ..controls import gravity_controls, update_control, wall_speed_control
-from ..geometry.disturbance import side_ramp_factors
+from ..geometry.disturbance import load_side_ramps
 from . import lattice
 from .boundaries import SideSpec, make_boundaries
 from .collision import make_collide
@@ -201,11 +201,9 @@ class LBMSolver:
 
     def _set_ramp(self, t: float) -> None:
         """The velocity sides' ramp factors at time t; ``_ramping`` while any is below 1."""
-        if self._inlet_scale is None:
-            return
-        factors = side_ramp_factors(self.case.boundaries, SIDES, t)
-        self._inlet_scale.from_numpy(np.array(factors, dtype=self.np_real))
-        self._ramping = min(factors) < 1.0
+        if self._inlet_scale is not None:
+            self._ramping = load_side_ramps(self._inlet_scale, self.case.boundaries, t,
+                                            self.np_real)
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""

@@ -47,7 +47,7 @@ from ..controls import (
     inlet_scale_control,
     update_control,
 )
-from ..geometry.disturbance import DisturbanceSignal, side_ramp_factors
+from ..geometry.disturbance import DisturbanceSignal, load_side_ramps
 from ..geometry.regions import inside_box, second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
@@ -725,11 +725,8 @@ class ColourGradientSolver:
 
     def _set_ramp(self, t: float) -> None:
         """The velocity sides' ramp factors at time t; ``_ramping`` while any is below 1."""
-        if self._inlet_ramp is None:
-            return
-        factors = side_ramp_factors(self.case.boundaries, SIDES, t)
-        self._inlet_ramp.from_numpy(np.array(factors, dtype=self.np_real))
-        self._ramping = min(factors) < 1.0
+        if self._inlet_ramp is not None:
+            self._ramping = load_side_ramps(self._inlet_ramp, self.case.boundaries, t, self.np_real)
 
     def set_control(self, name: str, value: float) -> None:
         """Change a live control (see taichi_flow.controls); the next step uses it."""
