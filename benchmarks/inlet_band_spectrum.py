@@ -6,7 +6,8 @@ Used to find where the heavy phase's inlet error comes from (row releases, start
 the interface correction): the check itself samples a 10-step mean once per output interval,
 too rarely to tell these apart.
 
-    python benchmarks/inlet_band_spectrum.py [--warm 2] [--record 6] [--set key=value ...]
+    python benchmarks/inlet_band_spectrum.py [--warm 2] [--record 6] [--interval 0.5]
+        [--set key=value ...]
 """
 
 from __future__ import annotations
@@ -61,6 +62,10 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--warm", type=float, default=2.0, help="s simulated before recording")
     ap.add_argument("--record", type=float, default=6.0, help="s recorded, every step")
+    ap.add_argument("--interval", type=float, default=0.5, help=(
+        "s between the check's samples: prints its max-error statistic for every sampling "
+        "phase (0 = off)"))
+    ap.add_argument("--save", type=Path, help="write the record to this .npz")
     ap.add_argument("--set", action="append", default=[])
     args = ap.parse_args()
     from taichi_flow.config import load_case
@@ -68,6 +73,8 @@ def main() -> None:
     case = load_case(CASE, args.set)
     left = case.boundaries.left
     r = record(case, args.warm, args.record)
+    if args.save:
+        np.savez_compressed(args.save, **r)
     dt = r["t"][1] - r["t"][0]
     window = np.ones(10) / 10  # the thesis' "normalized average" over 10 steps
     print(f"{CASE.name} {' '.join(args.set)}: t = {r['t'][0]:.2f}…{r['t'][-1]:.2f} s, "
@@ -76,6 +83,13 @@ def main() -> None:
         mean10 = np.convolve(r[f"u_{name}"] / u0, window, "valid")
         print(f"  {name} 10-step mean / u^p: mean {mean10.mean():.4f}, std {mean10.std():.4f}, "
               f"max |err| {np.abs(mean10 - 1).max():.4f}")
+        if args.interval:  # the check's statistic, for every phase of its sampling clock
+            every = int(round(args.interval / dt))
+            maxima = [np.abs(mean10[k::every] - 1).max() for k in range(min(every, len(mean10)))]
+            print(f"  {name} check max |err| (one 10-step mean per {args.interval:g} s, "
+                  f"{len(mean10[::every])} samples) over {len(maxima)} sampling phases: median "
+                  f"{np.median(maxima):.4f}, 10–90 % {np.percentile(maxima, 10):.4f}–"
+                  f"{np.percentile(maxima, 90):.4f}")
     print(f"  heavy particles in the band: {r['n_heavy'].mean():.1f} ± {r['n_heavy'].std():.1f}")
     print(f"  p std: inlet band {r['p_inlet'].std():.3f} Pa, mid-pipe {r['p_mid'].std():.3f} Pa")
     rate = left.velocity[0] * case.sph.resolution / case.domain.size[1]

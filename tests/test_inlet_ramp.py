@@ -125,3 +125,14 @@ def test_sph_inlet_rows_are_sheared_so_they_cross_one_at_a_time():
     dist = np.linalg.norm(pts[:, None] - pts[None], axis=2)
     np.fill_diagonal(dist, np.inf)
     assert dist.min() == pytest.approx(dp, rel=1e-9)
+
+
+def test_sph_inlet_row_shear_can_be_switched_off():
+    """sph.inlet_row_shear: false keeps the square lattice: every column crosses x = 0 at once."""
+    case = _case()
+    dp, layers, ny = 0.02, 4, 10
+    square = box_particles(case.model_copy(update={"sph": case.sph.model_copy(
+        update={"inlet_row_shear": False})}), dp, 50, ny, layers)
+    x = square.positions[:, 0]
+    np.testing.assert_allclose((x / dp) % 1.0, 0.5, atol=1e-9)
+    assert len(square.positions) == len(box_particles(case, dp, 50, ny, layers).positions)

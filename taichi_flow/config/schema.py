@@ -314,6 +314,9 @@ class SPH(Strict):
     buffer_capacity: float = Field(0.5, ge=0.05, le=4.0, description=(
         "inlet/outlet channels: spare particle slots as a share of the initial fluid count "
         "(the pool never reallocates; a run that fills it stops with a diagnosis)"))
+    inlet_row_shear: bool = Field(True, description=(
+        "velocity inlet: shift row j of the inlet channel's lattice by ({jG} − ½)Δp, G = "
+        "(3 − √5)/2, so that the rows cross x = 0 one at a time (false: a whole column at once)"))
     cells_per_support: int = Field(2, ge=1, le=3, description="neighbour-grid cells per κh")
     reorder_interval: int = Field(25, ge=1, description="steps between memory reorders")
     check_interval: int = Field(200, ge=1, description="steps between stability checks")

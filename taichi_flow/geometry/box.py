@@ -61,7 +61,7 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
     j = np.arange(-ext["bottom"], ny + ext["top"])
     ii, jj = (a.ravel() for a in np.meshgrid(i, j, indexing="ij"))
     pos = np.column_stack([(ii + 0.5) * dp, (jj + 0.5) * dp])
-    if b.left.type == "velocity":
+    if b.left.type == "velocity" and case.sph is not None and case.sph.inlet_row_shear:
         rows = (jj >= 0) & (jj < ny)
         pos[rows, 0] += ((jj[rows] * INLET_ROW_SHEAR) % 1.0 - 0.5) * dp
     inside = (ii >= 0) & (ii < nx) & (jj >= 0) & (jj < ny)
