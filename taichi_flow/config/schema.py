@@ -288,6 +288,11 @@ class SPH(Strict):
         "ε [Pa] of the interface (fragmentation) correction −(ε/m_a)Σ_{b∉Ω_a}(Θ_a⁻² + Θ_b⁻²)"
         "∇W (thesis eq. 2.7.21 with the spec's sign); 'auto' = L_ref/h (Szewc 2016); off if "
         "null"))
+    interface_correction_inlet_blend: float = Field(0.0, ge=0, le=20.0, description=(
+        "velocity inlet: the interface correction of a pair is scaled by s(x_a)s(x_b), "
+        "s = clamp(x/ℓ, 0, 1), ℓ = this many κh from x = 0 (buffer particles exert none): "
+        "released buffer rows open their interface gap gradually; 0 = full correction "
+        "everywhere"))
     capillary_sound_speed: Literal["with_density_variation", "thesis_literal"] = Field(
         "with_density_variation", description=(
             "σ term of eq. 4.2.2: √(σ/(ρ0 L Δρ)) keeps the Laplace pressure within Δρ of ρc² "
