@@ -57,7 +57,9 @@ def test_sph_ramped_inlet_moves_its_particles_at_the_ramp_and_lets_in_its_integr
     from taichi_flow.sph.solver import SPHSolver
 
     backend.init(arch="cpu", precision="f64")
-    solver = SPHSolver(_case(initial_velocity=[0.0, 0.0]))
+    case = _case(initial_velocity=[0.0, 0.0])  # sheared rows: particles enter one at a time
+    solver = SPHSolver(case.model_copy(update={"sph": case.sph.model_copy(
+        update={"inlet_row_shear": True})}))
     T, dt, H = 0.1, solver.dt, 0.2
     inlet = solver.state.numpy("kind") == INLET
     assert np.abs(solver.state.numpy("wall_u")[inlet]).max() == 0.0  # at rest at t = 0
@@ -108,6 +110,7 @@ def test_two_phase_lbm_ramped_inlet_scales_both_phases():
 
 def test_sph_inlet_rows_are_sheared_so_they_cross_one_at_a_time():
     case = _case()
+    case = case.model_copy(update={"sph": case.sph.model_copy(update={"inlet_row_shear": True})})
     dp, layers, ny = 0.02, 4, 10
     layout = box_particles(case, dp, 50, ny, layers)
     inlet = layout.kind == INLET
@@ -127,12 +130,12 @@ def test_sph_inlet_rows_are_sheared_so_they_cross_one_at_a_time():
     assert dist.min() == pytest.approx(dp, rel=1e-9)
 
 
-def test_sph_inlet_row_shear_can_be_switched_off():
-    """sph.inlet_row_shear: false keeps the square lattice: every column crosses x = 0 at once."""
+def test_sph_inlet_lattice_is_square_by_default():
+    """Without sph.inlet_row_shear every column of the inlet channel crosses x = 0 at once."""
     case = _case()
     dp, layers, ny = 0.02, 4, 10
-    square = box_particles(case.model_copy(update={"sph": case.sph.model_copy(
-        update={"inlet_row_shear": False})}), dp, 50, ny, layers)
-    x = square.positions[:, 0]
-    np.testing.assert_allclose((x / dp) % 1.0, 0.5, atol=1e-9)
-    assert len(square.positions) == len(box_particles(case, dp, 50, ny, layers).positions)
+    square = box_particles(case, dp, 50, ny, layers)
+    np.testing.assert_allclose((square.positions[:, 0] / dp) % 1.0, 0.5, atol=1e-9)
+    sheared = box_particles(case.model_copy(update={"sph": case.sph.model_copy(
+        update={"inlet_row_shear": True})}), dp, 50, ny, layers)
+    assert len(square.positions) == len(sheared.positions)

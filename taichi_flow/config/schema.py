@@ -288,11 +288,6 @@ class SPH(Strict):
         "ε [Pa] of the interface (fragmentation) correction −(ε/m_a)Σ_{b∉Ω_a}(Θ_a⁻² + Θ_b⁻²)"
         "∇W (thesis eq. 2.7.21 with the spec's sign); 'auto' = L_ref/h (Szewc 2016); off if "
         "null"))
-    interface_correction_inlet_blend: float = Field(0.0, ge=0, le=20.0, description=(
-        "velocity inlet: the interface correction of a pair is scaled by s(x_a)s(x_b), "
-        "s = clamp(x/ℓ, 0, 1), ℓ = this many κh from x = 0 (buffer particles exert none): "
-        "released buffer rows open their interface gap gradually; 0 = full correction "
-        "everywhere"))
     capillary_sound_speed: Literal["with_density_variation", "thesis_literal"] = Field(
         "with_density_variation", description=(
             "σ term of eq. 4.2.2: √(σ/(ρ0 L Δρ)) keeps the Laplace pressure within Δρ of ρc² "
@@ -319,9 +314,11 @@ class SPH(Strict):
     buffer_capacity: float = Field(0.5, ge=0.05, le=4.0, description=(
         "inlet/outlet channels: spare particle slots as a share of the initial fluid count "
         "(the pool never reallocates; a run that fills it stops with a diagnosis)"))
-    inlet_row_shear: bool = Field(True, description=(
+    inlet_row_shear: bool = Field(False, description=(
         "velocity inlet: shift row j of the inlet channel's lattice by ({jG} − ½)Δp, G = "
-        "(3 − √5)/2, so that the rows cross x = 0 one at a time (false: a whole column at once)"))
+        "(3 − √5)/2, so that the rows cross x = 0 one at a time (false: a whole column at "
+        "once). Steadier band count, but a larger heavy inlet error in the §4.2 check "
+        "(benchmarks/results/inlet-outlet-check-sph.md), so off by default"))
     cells_per_support: int = Field(2, ge=1, le=3, description="neighbour-grid cells per κh")
     reorder_interval: int = Field(25, ge=1, description="steps between memory reorders")
     check_interval: int = Field(200, ge=1, description="steps between stability checks")

@@ -31,8 +31,6 @@ def make_accelerations(state, grid, F, setup, flags, real):
     capillary = tension is not None
     eps_corr = setup.interface_epsilon
     interface_correction = two_phase and eps_corr > 0
-    blend = flags.inlet_blend  # ℓ [m] of the inlet blend of the correction, 0 = none
-    x = state.x
     eta2 = (flags.eta * h) ** 2
     av_alpha, delta = flags.artificial_viscosity, flags.density_diffusion
     correction, continuity = flags.kernel_correction, flags.continuity
@@ -67,11 +65,7 @@ def make_accelerations(state, grid, F, setup, flags, real):
             force -= (tension[i] * inv_ti2 + tension[j] * inv_tj2) @ gp
         if ti.static(interface_correction):  # fluid pairs of unlike phases push apart
             unlike = carries_phase(kind[j]) and phase[j] != phase[i]
-            eps = ti.select(unlike, eps_corr, 0.0)
-            if ti.static(blend > 0):
-                eps *= ti.math.clamp(x[i][0] / blend, 0.0, 1.0) * \
-                    ti.math.clamp(x[j][0] / blend, 0.0, 1.0)
-            force -= eps * (inv_ti2 + inv_tj2) * gp
+            force -= ti.select(unlike, eps_corr, 0.0) * (inv_ti2 + inv_tj2) * gp
         acc[0] += force[0]
         acc[1] += force[1]
         if ti.static(continuity):

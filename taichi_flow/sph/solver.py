@@ -123,9 +123,7 @@ class SPHSolver:
         flags = SimpleNamespace(eta=s.eta, artificial_viscosity=s.artificial_viscosity,
                                 density_diffusion=s.density_diffusion,
                                 kernel_correction=s.kernel_correction,
-                                continuity=self.continuity,
-                                inlet_blend=s.interface_correction_inlet_blend * setup.support
-                                if b.left.type == "velocity" else 0.0)
+                                continuity=self.continuity)
         wall_speed = float(np.abs(layout.wall_velocity).max(initial=0.0))
         if live:
             self.controls = {c.name: c for c in gravity_controls(gravity)
