@@ -108,6 +108,8 @@ SPH_BAD = {
                               "SPH inlet/outlet buffers need"),
     "second fluid, moving lid, sph": ([f"second_fluid={{{_BUBBLE}}}"],
                                       "multiphase SPH supports fixed walls"),
+    "phase frames of one fluid": (["output.frame_quantity=phase"],
+                                  "output.frame_quantity: 'phase' needs a second_fluid"),
 }
 
 

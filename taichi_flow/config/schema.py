@@ -475,6 +475,13 @@ class Case(Strict):
                              "(Hu & Adams), 'summation'")
 
     @model_validator(mode="after")
+    def _phase_frames_need_two_fluids(self):
+        if self.output.frame_quantity == "phase" and self.second_fluid is None:
+            raise ValueError("output.frame_quantity: 'phase' needs a second_fluid; one fluid "
+                             "allows speed, density, pressure or vorticity")
+        return self
+
+    @model_validator(mode="after")
     def _method_block(self):
         if getattr(self, self.method) is None:
             raise ValueError(f"{self.method}: required for method '{self.method}'")
