@@ -127,6 +127,7 @@ sph:
   wall_layers: null
   settling_time: 0.0
   buffer_capacity: 0.5
+  inlet_row_shear: false
   cells_per_support: 2
   reorder_interval: 25
   check_interval: 200
