@@ -49,16 +49,19 @@ def square_drop(method: str, resolution: int, nu: float):
 def extent_series(case) -> tuple[np.ndarray, np.ndarray, float, float]:
     """(t, extent of the drop along the centre row, Δt, wall seconds)."""
     from taichi_flow import backend
-    from taichi_flow.analysis.slugs import SlugMonitor
+    from taichi_flow.analysis.particles import particle_grid
     from taichi_flow.simulation import make_solver
 
     backend.init(arch="cpu", precision="f64", threads=case.backend.threads)
-    solver, grid = make_solver(case), SlugMonitor(case)
+    solver = make_solver(case)
     ts, ext = [], []
     t0 = time.perf_counter()
     while solver.time < T_END - 1e-12:
         solver.step(max(1, int(round(SAMPLE / solver.dt))))
-        fields = grid._grid(solver.snapshot())["fields"]
+        snapshot = solver.snapshot()
+        if snapshot["kind"] == "particles":  # SPH: the phase on cells of one spacing
+            snapshot = particle_grid(snapshot, case.domain.size)
+        fields = snapshot["fields"]
         second = 1.0 - np.asarray(fields["phase"], dtype=np.float64)
         ts.append(solver.time)
         ext.append(second[:, second.shape[1] // 2].sum() * L / second.shape[0])

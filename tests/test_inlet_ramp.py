@@ -36,6 +36,11 @@ def _case(method="sph", ramp=0.1, two_phase=False, **extra):
     return case_from_dict(data)
 
 
+def _sheared(case):
+    """The case with sph.inlet_row_shear on (inlet rows cross x = 0 one at a time)."""
+    return case.model_copy(update={"sph": case.sph.model_copy(update={"inlet_row_shear": True})})
+
+
 def test_ramp_factor_is_a_half_cosine_from_zero_to_one():
     assert ramp_factor(0.0, 2.0) == 0.0
     assert ramp_factor(1.0, 2.0) == pytest.approx(0.5)
@@ -57,9 +62,7 @@ def test_sph_ramped_inlet_moves_its_particles_at_the_ramp_and_lets_in_its_integr
     from taichi_flow.sph.solver import SPHSolver
 
     backend.init(arch="cpu", precision="f64")
-    case = _case(initial_velocity=[0.0, 0.0])  # sheared rows: particles enter one at a time
-    solver = SPHSolver(case.model_copy(update={"sph": case.sph.model_copy(
-        update={"inlet_row_shear": True})}))
+    solver = SPHSolver(_sheared(_case(initial_velocity=[0.0, 0.0])))  # enter one at a time
     T, dt, H = 0.1, solver.dt, 0.2
     inlet = solver.state.numpy("kind") == INLET
     assert np.abs(solver.state.numpy("wall_u")[inlet]).max() == 0.0  # at rest at t = 0
@@ -109,8 +112,7 @@ def test_two_phase_lbm_ramped_inlet_scales_both_phases():
 
 
 def test_sph_inlet_rows_are_sheared_so_they_cross_one_at_a_time():
-    case = _case()
-    case = case.model_copy(update={"sph": case.sph.model_copy(update={"inlet_row_shear": True})})
+    case = _sheared(_case())
     dp, layers, ny = 0.02, 4, 10
     layout = box_particles(case, dp, 50, ny, layers)
     inlet = layout.kind == INLET
@@ -136,6 +138,5 @@ def test_sph_inlet_lattice_is_square_by_default():
     dp, layers, ny = 0.02, 4, 10
     square = box_particles(case, dp, 50, ny, layers)
     np.testing.assert_allclose((square.positions[:, 0] / dp) % 1.0, 0.5, atol=1e-9)
-    sheared = box_particles(case.model_copy(update={"sph": case.sph.model_copy(
-        update={"inlet_row_shear": True})}), dp, 50, ny, layers)
+    sheared = box_particles(_sheared(case), dp, 50, ny, layers)
     assert len(square.positions) == len(sheared.positions)
