@@ -29,6 +29,10 @@ boundaries:   # liquid wets the walls (thesis θ_c = 0; 10° keeps the scheme aw
   top: {type: wall, contact_angle: 10.0}
 time: {t_end: 10.0}
 reference: {velocity: 0.79057, length: 0.1}
-sph: {resolution: 40, h_over_dp: 2.0, background_pressure: 1.0}
+# background_pressure 0.25: p0 = max(B/4, tension floor 2.5 σ δ_flat) = the floor, 17.3 Pa
+# (margin 0.8 for CSF-Π's tangential tension), not eq. 2.4.6's B = 44.6 Pa: the SPH's extra
+# damping of capillary motion grows with p0 (benchmarks/results/capillary-oscillation.md), and
+# at p0 = B the mixture ran 15 % slower than the LBM's, at the floor 12 % (5–10 s means).
+sph: {resolution: 40, h_over_dp: 2.0, background_pressure: 0.25}
 output: {interval: 0.2, frame_quantity: phase, streamlines: false, fps: 15}
 analysis: {slugs: {}}

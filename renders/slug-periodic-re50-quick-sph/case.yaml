@@ -57,6 +57,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   right:
@@ -67,6 +68,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   bottom:
@@ -77,6 +79,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: 10.0
   top:
@@ -87,6 +90,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: 10.0
 initial_velocity:
@@ -114,7 +118,7 @@ sph:
   shifting_alpha_n: 0.1
   interface_correction: null
   capillary_sound_speed: with_density_variation
-  background_pressure: 1.0
+  background_pressure: 0.25
   tension_pressure_floor: 2.5
   clamp_negative_pressure: false
   eta: 0.01
@@ -125,6 +129,7 @@ sph:
   wall_layers: null
   settling_time: 0.0
   buffer_capacity: 0.5
+  inlet_row_shear: false
   cells_per_support: 2
   reorder_interval: 25
   check_interval: 200
