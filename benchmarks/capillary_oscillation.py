@@ -104,7 +104,10 @@ def mode_series(case) -> tuple[np.ndarray, np.ndarray, float, float]:
 def period_and_damping(t: np.ndarray, e: np.ndarray) -> tuple[float, float]:
     """Median period between upward zero crossings of the signal minus its late mean, and γ of
     a log-linear fit of the largest |deviation| of each half-period (one extremum per half,
-    half-periods shorter than 0.3 periods skipped as noise)."""
+    half-periods shorter than 0.3 periods skipped as noise). The late mean of a damped cosine
+    over this record (0.2 s, ≈ 4.5 periods) is not its offset: on a clean signal of period
+    45 ms, γ comes out 0.23–0.31 1/s low for γ = 3…10 1/s, alike for every row of a
+    table (tests/test_capillary_oscillation_measure.py)."""
     x = e - e[len(e) // 2:].mean()
     sign = np.signbit(x)
     cross = np.flatnonzero(sign[:-1] != sign[1:])
@@ -127,7 +130,7 @@ def main() -> None:
     p.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
                    help="case override, e.g. sph.h_over_dp=3 (lbm./sph. keys go to that method)")
     p.add_argument("--variant", action="append", default=[], metavar="'K=V K=V'",
-                   help="one more row set per variant: overrides on top of --set (repeatable)")
+                   help="one more SPH row per variant: overrides on top of --set (repeatable)")
     p.add_argument("--suffix", default="")
     args = p.parse_args()
     variants = [v.split() for v in args.variant] or [[]]
