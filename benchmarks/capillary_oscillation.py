@@ -56,11 +56,10 @@ def square_drop(method: str, resolution: int, nu: float, overrides=()):
 def tension_margin(case) -> tuple[float, float]:
     """SPH: (p0 [Pa], margin 1 − σδ_flat/(2p0)), the share of the background pressure left to
     CSF-Π's tangential stress at a flat interface of the initial lattice (config.sph_params)."""
-    from taichi_flow.config.sph_params import derive_sph, lattice_interface_delta
+    from taichi_flow.config.sph_params import derive_sph, flat_interface_delta
 
-    setup, s = derive_sph(case), case.sph
-    delta = lattice_interface_delta(s.kernel, s.h_over_dp) / setup.dp
-    p0 = setup.p0
+    setup = derive_sph(case)
+    p0, delta = setup.p0, flat_interface_delta(case, setup.dp)
     return p0, (1.0 - case.surface_tension * delta / (2.0 * p0) if p0 > 0 else -math.inf)
 
 

@@ -129,15 +129,19 @@ def derive_sph(case) -> SPHSetup:
                     sigma=sigma, interface_epsilon=_interface_epsilon(case, h))
 
 
+def flat_interface_delta(case, dp: float) -> float:
+    """δ_flat [1/m]: |n| of the colour normal at a flat interface of the initial lattice
+    (sph.kernels.lattice_interface_delta over Δp)."""
+    return lattice_interface_delta(case.sph.kernel, case.sph.h_over_dp) / dp
+
+
 def tension_pressure_floor(case, dp: float) -> float:
     """k σ δ_flat [Pa] (sph.tension_pressure_floor): CSF-Π adds −σδ/2 to the pressure along the
     interface (Π = −σ(I/2 − ñ⊗ñ)δ) and δ grows as 1/Δp, so a p0 fixed by eq. 2.4.6 is overtaken
     as the resolution rises; a negative tangential stress is the tensile instability. Measured
     (static bubble (1, 1), 100², 3 s): p0 = B (k = 1.27) 1.26 %, p0 = B/2 3.9 % with spurious
     |u| 0.15 m/s, p0 = 2B (k = 2.55) 0.32 %."""
-    k = case.sph.tension_pressure_floor
-    return k * case.surface_tension * lattice_interface_delta(case.sph.kernel,
-                                                             case.sph.h_over_dp) / dp
+    return case.sph.tension_pressure_floor * case.surface_tension * flat_interface_delta(case, dp)
 
 
 def _interface_epsilon(case, h: float) -> float:
