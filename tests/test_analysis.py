@@ -189,6 +189,25 @@ def test_capillary_rise_from_mean_heights_ignores_the_meniscus_shape():
     assert m["meniscus_rel_error"] > 0.3  # centre heights: −2 mm − 3 mm of waves on 7.1 mm
 
 
+def test_capillary_rise_with_neutral_plates_expects_no_rise():
+    """Plates without a contact angle (a U-tube check with σ = 0) are neutral: Jurin's rise is 0,
+    the mean heights are still measured, and no relative error is defined."""
+    from taichi_flow.analysis.bubbles import capillary_rise_errors
+
+    case = _capillary_case("lbm")
+    case = case.model_copy(update={"solids": [s.model_copy(update={"contact_angle": None})
+                                              for s in case.solids]})
+    dx, (lx, ly) = 0.0005, case.domain.size
+    yc = (np.arange(round(ly / dx)) + 0.5) * dx
+    phase = np.repeat((yc < 0.02)[None, :].astype(float), round(lx / dx), axis=0)
+    snap = {"kind": "grid", "origin": (0.5 * dx, 0.5 * dx), "spacing": (dx, dx),
+            "fields": {"phase": phase}}
+    m = capillary_rise_errors(snap, case)
+    assert m["jurin_rise"] == 0.0 and m["jurin_rel_error"] is None
+    assert m["capillary_mean_height_gap"] == pytest.approx(0.02)
+    assert m["capillary_rise"] == pytest.approx(0.0, abs=1e-12)
+
+
 def test_capillary_mean_height_of_particles_counts_their_volumes():
     """Particle snapshot: the liquid area of a channel is Σ m/ρ = Σ ρ0 Δp²/ρ; a top row with
     ρ = ρ0/f counts as f of a row."""

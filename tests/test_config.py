@@ -110,6 +110,10 @@ SPH_BAD = {
                                       "multiphase SPH supports fixed walls"),
     "phase frames of one fluid": (["output.frame_quantity=phase"],
                                   "output.frame_quantity: 'phase' needs a second_fluid"),
+    "capillary rise without plates": (["boundaries.top.velocity=null",
+                                       f"second_fluid={{{_BUBBLE}}}",
+                                       "analysis.capillary_rise={gap: [0.1, 0.3], "
+                                       "outer: [0.4, 0.9]}"], "needs the plates as solids"),
 }
 
 

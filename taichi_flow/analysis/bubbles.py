@@ -216,12 +216,12 @@ def capillary_rise_errors(snapshot: dict, case) -> dict:
     the two phases' hydrostatic pressures meet — the same z* for both channels, since their
     liquids and gases are connected. Hence h̄_gap − h̄_outer = 2σ cos θ / (Δρ g)(1/D_gap −
     1/D_outer), ``jurin_rel_error``. Meniscus heights at the channel centres (Jurin's law only
-    for D ≪ the capillary length) are reported too. θ of the solids, through ``fluid``; the mean
+    for D ≪ the capillary length) are reported too. θ of the solids, through ``fluid`` (90° if none sets one); the mean
     heights are taken over the vertical span that all solids with an angle share (the plates).
     """
     cr = case.analysis.capillary_rise
-    plates = [s for s in case.solids if s.contact_angle is not None]
-    theta = plates[0].contact_angle
+    plates = [s for s in case.solids if s.contact_angle is not None] or list(case.solids)
+    theta = 90.0 if plates[0].contact_angle is None else plates[0].contact_angle  # neutral
     span = (max(s.lower[1] for s in plates), min(s.upper[1] for s in plates))
     d_gap, d_out = cr.gap[1] - cr.gap[0], cr.outer[1] - cr.outer[0]
     grid = snapshot

@@ -550,6 +550,8 @@ class Case(Strict):
             raise ValueError("solids.slip: free-slip solid boxes are implemented for SPH only")
         if self.analysis.capillary_rise is not None and self.second_fluid is None:
             raise ValueError("analysis.capillary_rise: needs a second_fluid")
+        if self.analysis.capillary_rise is not None and not self.solids:
+            raise ValueError("analysis.capillary_rise: needs the plates as solids (none given)")
         if self.fluid_region is not None:
             (x0, y0), (x1, y1) = self.fluid_region
             lx, ly = self.domain.size
