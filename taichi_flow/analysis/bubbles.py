@@ -216,8 +216,9 @@ def capillary_rise_errors(snapshot: dict, case) -> dict:
     the two phases' hydrostatic pressures meet — the same z* for both channels, since their
     liquids and gases are connected. Hence h̄_gap − h̄_outer = 2σ cos θ / (Δρ g)(1/D_gap −
     1/D_outer), ``jurin_rel_error``. Meniscus heights at the channel centres (Jurin's law only
-    for D ≪ the capillary length) are reported too. θ of the solids, through ``fluid`` (90° if none sets one); the mean
-    heights are taken over the vertical span that all solids with an angle share (the plates).
+    for D ≪ the capillary length) are reported too. θ of the solids, through ``fluid`` (90°, no
+    rise, if none sets one); the mean heights are taken over the vertical span that all solids
+    with an angle share (the plates; all solids if none has one).
     """
     cr = case.analysis.capillary_rise
     plates = [s for s in case.solids if s.contact_angle is not None] or list(case.solids)
