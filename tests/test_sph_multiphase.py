@@ -254,6 +254,13 @@ def test_solid_boxes_become_wetting_wall_particles():
     # nearest face: the first row inside the second plate's left face points into the plate
     row = in_box & np.isclose(x, 0.0255)
     np.testing.assert_allclose(layout.wall_normal[row], [[1.0, 0.0]] * row.sum())
+    # side vector n_e / d, d the depth of the far face: 4.5 / 3.5 / 2.5 mm from the left face's
+    # columns (the middle one's nearest face is the left), 3.5 / 4.5 mm from the right face's
+    centre = in_box & (layout.solid_index == 1) & np.isclose(y, 0.0305)
+    order = np.argsort(x[centre])
+    np.testing.assert_allclose(layout.wall_side[centre][order][:, 0],
+                               [1 / 0.0045, 1 / 0.0035, 1 / 0.0025, -1 / 0.0035, -1 / 0.0045])
+    assert (layout.wall_side[~in_box] == 0).all()
     sigma = wall_contact_tension(case, layout, case.surface_tension)
     np.testing.assert_allclose(sigma[in_box], case.surface_tension * 0.5)
     assert (sigma[~in_box] == 0).all()  # top and bottom walls are neutral
@@ -264,6 +271,32 @@ def test_solid_boxes_become_wetting_wall_particles():
     with pytest.raises(CaseError, match="solids.slip"):
         load_case(CASES / "capillary-rise-lbm.yaml", [
             "solids=[{lower: [0.0, 0.01], upper: [0.005, 0.05], slip: true}]"])
+
+
+def test_thin_plate_particles_take_their_own_sides_fluid(f64):
+    """h = 2.5 Δp over the 5 Δp plates: every plate particle has fluid of both faces in its
+    support, but its ghost velocity 2u_w − ⟨u⟩ averages its own face's fluid only: gap fluid
+    moving up at 1 m/s, the rest at rest, gives −1 m/s on the gap faces and 0 on the others."""
+    from taichi_flow.geometry import FLUID
+    from taichi_flow.sph.solver import SPHSolver
+
+    solver = SPHSolver(load_case(CASES / "capillary-rise-sph.yaml", ["sph.h_over_dp=2.5"]))
+    st = solver.state
+    x, kind = st.numpy("x"), st.numpy("kind")
+    fluid = kind == FLUID
+    gap = fluid & (x[:, 0] > 0.005) & (x[:, 0] < 0.025)
+    u = st.u.to_numpy()
+    u[: st.n][fluid] = 0.0
+    u[: st.n][gap] = [0.0, 1.0]
+    st.u.from_numpy(u)
+    solver._fluid_state(st.n)
+    ghost = st.numpy("u")
+    mid = ~fluid & (x[:, 1] > 0.015) & (x[:, 1] < 0.045)  # clear of the plates' ends
+    plate2 = mid & (x[:, 0] > 0.025) & (x[:, 0] < 0.03)
+    gap_side, outer_side = plate2 & (x[:, 0] < 0.0276), plate2 & (x[:, 0] > 0.0276)
+    assert gap_side.sum() == 3 * 30 and outer_side.sum() == 2 * 30
+    np.testing.assert_allclose(ghost[gap_side], [[0.0, -1.0]] * gap_side.sum(), atol=1e-12)
+    np.testing.assert_allclose(ghost[outer_side], 0.0, atol=1e-12)
 
 
 def test_droplet_on_a_solid_box_moves_as_on_a_wall(f64):

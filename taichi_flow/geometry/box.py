@@ -44,11 +44,32 @@ class ParticleLayout:
     wall_velocity: np.ndarray  # (n, 2) prescribed wall velocity (0 for fluid)
     wall_normal: np.ndarray  # (n, 2) outward normal of the owning wall (0 for fluid)
     solid_index: np.ndarray  # (n,) index of the solid box a wall particle is part of, else -1
+    # (n, 2) of a solid-box particle: n_e / d, n_e the normal into the box through the nearest
+    # face that borders fluid, d the depth of the opposite face; fluid b with x_ab·side < −1
+    # lies beyond the box's other side (0 elsewhere: every neighbour visible)
+    wall_side: np.ndarray
     bounds: tuple[tuple[float, float], tuple[float, float]]  # box enclosing every particle
 
     @property
     def n_fluid(self) -> int:
         return int(np.count_nonzero(self.kind == FLUID))
+
+
+def _faces_bordering_fluid(box, xf, yf, dp, lengths, periodic) -> np.ndarray:
+    """(4,) bool, faces left/right/bottom/top of a solid box with a fluid site within Δp
+    outside them (across a periodic side too)."""
+    (x0, y0), (x1, y1) = box.lower, box.upper
+
+    def gap(a, b, length, wrap):  # a − b, wrapped into [−L/2, L/2) on a periodic axis
+        d = a - b
+        return (d + 0.5 * length) % length - 0.5 * length if wrap else d
+
+    along_y, along_x = (yf > y0) & (yf < y1), (xf > x0) & (xf < x1)
+    beyond = [gap(x0, xf, lengths[0], periodic[0]), gap(xf, x1, lengths[0], periodic[0]),
+              gap(y0, yf, lengths[1], periodic[1]), gap(yf, y1, lengths[1], periodic[1])]
+    return np.array([bool(((d > 0) & (d < dp) & along).any())
+                     for d, along in zip(beyond, (along_y, along_y, along_x, along_x),
+                                         strict=True)])
 
 
 def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLayout:
@@ -91,7 +112,9 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
         velocity[sel] = bc.velocity or (0.0, 0.0)
         normal[sel] = _NORMALS[side]
     solid_index = np.full(len(ii), -1)
+    side = np.zeros((len(ii), 2))
     x, y = pos[:, 0], pos[:, 1]
+    carved = []
     for k, box in enumerate(case.solids):
         (x0, y0), (x1, y1) = box.lower, box.upper
         sel = fluid & inside_box(box.lower, box.upper, x, y)
@@ -99,9 +122,17 @@ def box_particles(case, dp: float, nx: int, ny: int, layers: int) -> ParticleLay
         kind[sel] = SLIP_WALL if box.slip else NO_SLIP_WALL
         normal[sel], solid_index[sel] = _BOX_FACE_NORMALS[depth.argmin(1)], k
         fluid = fluid & ~sel
+        carved.append((box, sel, depth))
+    for box, sel, depth in carved:  # once every box is carved: which faces border fluid
+        exposed = _faces_bordering_fluid(box, x[fluid], y[fluid], dp, (nx * dp, ny * dp),
+                                         (b.left.type == "periodic", b.bottom.type == "periodic"))
+        if exposed.any():
+            near = np.where(exposed[None, :], depth, np.inf).argmin(1)
+            far = depth[np.arange(len(near)), near ^ 1]  # left↔right, bottom↔top
+            side[sel] = _BOX_FACE_NORMALS[near] / far[:, None]
     lo = (-ext["left"] * dp, -ext["bottom"] * dp)
     hi = ((nx + ext["right"]) * dp, (ny + ext["top"]) * dp)
     return ParticleLayout(positions=pos[keep], kind=kind[keep].astype(np.int32),
                           wall_velocity=velocity[keep], wall_normal=normal[keep],
-                          solid_index=solid_index[keep],
+                          solid_index=solid_index[keep], wall_side=side[keep],
                           bounds=((lo[0], hi[0]), (lo[1], hi[1])))

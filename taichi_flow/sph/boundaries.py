@@ -9,6 +9,7 @@ Without fluid in its support a wall particle keeps p0, Θ_lattice and u_w. With 
 surface tension it also takes the Shepard mean of the fluid's second-fluid fraction (its colour,
 the SPH counterpart of LBM's ψ extrapolation into walls, thesis eq. 3.12.27), so that the colour
 normals of fluid particles at a wall see the interface continued into it (sph/surface_tension.py).
+A particle of a solid box averages only the fluid on its own side of the box (make_box_side).
 """
 
 import taichi as ti
@@ -17,17 +18,37 @@ from ..geometry import FLUID, SLIP_WALL
 from .state import carries_phase
 
 
+def make_box_side(state):
+    """``visible(i, x_ab)`` for a wall particle a and a fluid neighbour b: False when b lies
+    beyond the far side of a's solid box (x_ab·n_e/d < −1, n_e into the box through the nearest
+    face that borders fluid, d the depth of the opposite face; geometry.box), so that a plate
+    thinner than two kernel supports does not mix the fluids of its two faces; always True for
+    wall particles and without solid boxes (compiled away)."""
+    side = state.wall_side
+    solids = side is not None
+
+    @ti.func
+    def visible(i, xij):
+        seen = True
+        if ti.static(solids):
+            seen = xij.dot(side[i]) >= -1.0
+        return seen
+
+    return visible
+
+
 def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bool, real):
     """The wall-particle update; ``acceleration()`` is the body force (Adami pressure)."""
     u, p, theta, vol, rho, kind = state.u, state.p, state.theta, state.vol, state.rho, state.kind
     wall_u, wall_n = state.wall_u, state.wall_n
     phase, wall_colour, m = state.phase, state.wall_colour, state.m
     colour = wall_colour is not None
+    visible = make_box_side(state)
     p0, theta0, mass = setup.p0, setup.theta_lattice, setup.mass
 
     @ti.func
     def pair(i, j, xij, r, acc: ti.template()):
-        if kind[j] == FLUID:
+        if kind[j] == FLUID and visible(i, xij):
             w = W(r)
             vw = w * vol[j]
             acc[0] += vw
@@ -39,7 +60,7 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
                 acc[5] += p[j] * w
                 acc[6] += rho[j] * acceleration().dot(xij) * w
         if ti.static(colour):  # buffer particles carry their phase too
-            if carries_phase(kind[j]):
+            if carries_phase(kind[j]) and visible(i, xij):
                 vw = W(r) * vol[j]
                 acc[7] += ti.cast(phase[j], real) * vw
                 acc[8] += vw

@@ -100,7 +100,8 @@ class SPHSolver:
         self.state = st = ParticleState(capacity, real, correction=s.kernel_correction,
                                         continuity=self.continuity, tension=has_tension,
                                         shifting=s.shifting, wetting=has_wetting,
-                                        wall_colour=has_tension and self.n_wall > 0)
+                                        wall_colour=has_tension and self.n_wall > 0,
+                                        solids=bool(case.solids))
         self.has_wetting = has_wetting
 
         lo, hi = [], []
@@ -325,6 +326,7 @@ class SPHSolver:
                         m=mass, rho=rho * mass / setup.mass, theta=rho / setup.mass,
                         phase=self.phase,
                         **({"wall_sigma": self.wall_sigma} if self.has_wetting else {}),
+                        **({"wall_side": layout.wall_side} if case.solids else {}),
                         pid=np.arange(n, dtype=np.int32))
         if self.pool is not None:
             self.pool.reset(n)

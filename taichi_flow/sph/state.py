@@ -4,7 +4,8 @@ Per particle: position, velocity u^n (predicted, used by the pair terms and outp
 velocity u^{n-1/2}, acceleration a^n, mass, number density Θ, volume 1/Θ (stored so that the pair
 loops multiply instead of divide), density, pressure, density rate (continuity option only), kind
 (geometry.FLUID / walls), a stable id, the prescribed wall velocity and wall normal
-(walls), the first-order gradient-correction matrix L (if enabled) and the neighbour count.
+(walls), the side vector of a solid box's particle (scenes with solids), the first-order
+gradient-correction matrix L (if enabled) and the neighbour count.
 Nothing is allocated inside the time loop; ``reorder`` permutes every field into cell order for
 memory locality.
 """
@@ -23,12 +24,14 @@ INT_FIELDS = ("kind", "pid", "neighbours", "phase")  # phase: 0 fluid, 1 second 
 class ParticleState:
     def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False,
                  tension: bool = False, shifting: bool = False, wetting: bool = False,
-                 wall_colour: bool = False):
+                 wall_colour: bool = False, solids: bool = False):
         self.capacity = capacity
         self.n = 0
         self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ()) + \
             (("wall_sigma",) if wetting else ())  # σ^{s,second fluid} of a wall particle
-        for name in VECTOR_FIELDS:
+        self.vector_fields = VECTOR_FIELDS + (("wall_side",) if solids else ())
+        self.wall_side = None  # n_e / d of a solid-box particle (geometry.box), with solids only
+        for name in self.vector_fields:
             setattr(self, name, ti.Vector.field(2, real, capacity))
         for name in self.scalar_fields:
             setattr(self, name, ti.field(real, capacity))
@@ -67,7 +70,8 @@ class ParticleState:
 
     def _persistent_fields(self) -> list:
         """Every field a particle carries from step to step (the rest is recomputed)."""
-        return [getattr(self, name) for name in VECTOR_FIELDS + self.scalar_fields + INT_FIELDS]
+        return [getattr(self, name)
+                for name in self.vector_fields + self.scalar_fields + INT_FIELDS]
 
     def _make_copy(self):
         fields = self._persistent_fields()
@@ -81,7 +85,7 @@ class ParticleState:
         return copy_particle
 
     def _make_reorder(self):
-        scratch = [self._scratch["vector"]] * len(VECTOR_FIELDS) + \
+        scratch = [self._scratch["vector"]] * len(self.vector_fields) + \
             [self._scratch["scalar"]] * len(self.scalar_fields) + \
             [self._scratch["int"]] * len(INT_FIELDS)
         groups = list(zip(self._persistent_fields(), scratch, strict=True))

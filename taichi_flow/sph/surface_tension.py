@@ -21,6 +21,7 @@ towards each fluid. Without a contact angle (θ = 90°) walls carry Π = 0.
 
 import taichi as ti
 
+from .boundaries import make_box_side
 from .state import carries_phase
 
 
@@ -30,6 +31,7 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
     normal, tension, wall_colour = state.normal, state.tension, state.wall_colour
     walls = wall_colour is not None  # allocated only when the scene has wall particles
     wall_sigma = state.wall_sigma if wetting else None
+    visible = make_box_side(state)
 
     @ti.func
     def tensor(n, coefficient):
@@ -50,9 +52,10 @@ def make_capillary_tensor(state, grid, F, sigma: float, wetting: bool, real):
                     acc[0] += w * xij[0]
                     acc[1] += w * xij[1]
             elif ti.static(wetting):  # wall particle i: towards the second fluid / the fluid
-                k = ti.select(phase[j] == 1, 0, 2)
-                acc[k] += w * xij[0]
-                acc[k + 1] += w * xij[1]
+                if visible(i, xij):  # of its own side of a solid box
+                    k = ti.select(phase[j] == 1, 0, 2)
+                    acc[k] += w * xij[0]
+                    acc[k + 1] += w * xij[1]
         elif carries_phase(kind[i]):
             if ti.static(walls):  # the interface continued into the wall by its colour
                 share = ti.select(phase[i] == 0, wall_colour[j], 1.0 - wall_colour[j])
