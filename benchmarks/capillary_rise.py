@@ -124,7 +124,7 @@ def main() -> None:
     ax = fig.add_subplot()
     for r in (r for r in rows if r["jurin"]):  # θ = 90°: Jurin 0, in the table only
         ax.plot(r["t"], r["rise_series"] / r["jurin"],
-                label=f"{r['method'].upper()} θ = {r['theta']:g}° ({r['wetting']})")
+                label=f"{r['run']}: {r['method'].upper()} θ = {r['theta']:g}° ({r['wetting']})")
     ax.axhline(1.0, color="k", ls="--", lw=0.8, label="Jurin")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("rise of the gap over the outer channel / Jurin")

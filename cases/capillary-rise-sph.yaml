@@ -4,10 +4,15 @@
 # Jurin from the exact 2D force balance on each channel's liquid: h̄_gap − h̄_outer =
 # 2σ cos θ / (Δρ g)(1/D_gap − 1/D_outer) = 7.14 mm, h̄ = the liquid area per width, here the
 # volumes m/ρ of the liquid particles in the channel (`jurin_rel_error`).
-# 60 particles across (Δp = 1 mm), h = 1.5 Δp (the thesis' choice for this case): the plates
-# (5 Δp) are as thick as the 3 mm kernel support plus the first fluid row, so no wall particle
-# sees both of its plate's sides. Plates are wall particles, a third CSF-Π phase with
-# σ^{s,gas} = σ cos θ (sph/surface_tension.py); 20 particles across the gap.
+# 60 particles across (Δp = 1 mm), 20 across the gap, h = 2.5 Δp and p0 = the tension floor
+# (background_pressure 0.01 → p0 = 2.5 σ δ_flat = 0.0098 Pa, B = 0.040 Pa). The drive that lifts
+# the column, 2σ cos θ/D = 6.9e-4 Pa, is ~1 % of B, and at such small stresses the particle
+# lattice holds like an elastic-plastic solid whose yield stress grows with p0 and falls with the
+# kernel width (benchmarks/u_tube.py): at the thesis' h = 1.5 Δp and p0 = B the column stops at
+# 24 % of Jurin, at h = 2.5 Δp it reaches ~65 % (benchmarks/results/capillary-rise-sph-kernel-
+# width.md). The plates (5 Δp) are thinner than two kernel supports; their particles average
+# only the fluid of their own face (geometry/box.py side vectors). Plates are wall particles, a
+# third CSF-Π phase with σ^{s,gas} = σ cos θ (sph/surface_tension.py).
 name: capillary-rise-sph
 description: capillary rise between two plates, Jurin's law, θ = 60°
 method: sph
@@ -29,6 +34,6 @@ boundaries:
   top: {type: wall}
 time: {t_end: 60.0}
 reference: {velocity: 0.005, length: 0.02}
-sph: {resolution: 60, h_over_dp: 1.5, background_pressure: 1.0}
+sph: {resolution: 60, h_over_dp: 2.5, background_pressure: 0.01}
 output: {interval: 2.0, frame_quantity: phase, streamlines: false}
 analysis: {capillary_rise: {gap: [0.005, 0.025], outer: [0.03, 0.1]}}
