@@ -9,7 +9,7 @@
 # the column, 2σ cos θ/D = 6.9e-4 Pa, is ~1 % of B, and at such small stresses the particle
 # lattice holds like an elastic-plastic solid whose yield stress grows with p0 and falls with the
 # kernel width (benchmarks/u_tube.py): at the thesis' h = 1.5 Δp and p0 = B the column stops at
-# 24 % of Jurin, at h = 2.5 Δp it reaches ~65 % (benchmarks/results/capillary-rise-sph-kernel-
+# 24 % of Jurin, at h = 2.5 Δp it reaches 67 % (benchmarks/results/capillary-rise-sph-kernel-
 # width.md). The plates (5 Δp) are thinner than two kernel supports; their particles average
 # only the fluid of their own face (geometry/box.py side vectors). Plates are wall particles, a
 # third CSF-Π phase with σ^{s,gas} = σ cos θ (sph/surface_tension.py).
