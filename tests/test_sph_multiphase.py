@@ -273,6 +273,14 @@ def test_solid_boxes_become_wetting_wall_particles():
             "solids=[{lower: [0.0, 0.01], upper: [0.005, 0.05], slip: true}]"])
 
 
+def test_solid_faces_off_the_particle_lattice_are_a_case_error():
+    """90 across: Δp = 2/3 mm puts the 5 mm plates' faces on particle sites (a half-site shift
+    that made the two gap faces differ); 60 and 84 across (Δp = 1, 5/7 mm) are on the lattice."""
+    with pytest.raises(CaseError, match=r"solids\[0\] face at 0.005 m is not on the particle"):
+        load_case(CASES / "capillary-rise-sph.yaml", ["sph.resolution=90"])
+    load_case(CASES / "capillary-rise-sph.yaml", ["sph.resolution=84"])
+
+
 def test_thin_plate_particles_take_their_own_sides_fluid(f64):
     """h = 2.5 Δp over the 5 Δp plates: every plate particle has fluid of both faces in its
     support, but its ghost velocity 2u_w − ⟨u⟩ averages its own face's fluid only: gap fluid

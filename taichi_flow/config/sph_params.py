@@ -92,6 +92,13 @@ def derive_sph(case) -> SPHSetup:
             raise UnitError("sph.resolution", s.resolution,
                             f"periodic {axis}-extent {length} m must be ≥ 3 κh = "
                             f"{3 * support:.4g} m for the cell grid", "raise sph.resolution")
+    for k, box in enumerate(case.solids):  # faces between lattice rows, as the walls' are
+        for c in (*box.lower, *box.upper):
+            if abs(c / dp - round(c / dp)) > 1e-6:
+                raise UnitError("sph.resolution", s.resolution,
+                                f"solids[{k}] face at {c:g} m is not on the particle lattice "
+                                f"(Δp = {dp:.6g} m): its faces would fall on particle sites",
+                                "pick a resolution whose Δp divides the box coordinates")
     terms = sound_speed_terms(case)
     fluids = [case.fluid] + ([case.second_fluid] if case.second_fluid is not None else [])
     heavy = max(f.density for f in fluids)
