@@ -48,7 +48,8 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
 
     @ti.func
     def pair(i, j, xij, r, acc: ti.template()):
-        if kind[j] == FLUID and visible(i, xij):
+        seen = visible(i, xij)  # once per pair, for both sums
+        if kind[j] == FLUID and seen:
             w = W(r)
             vw = w * vol[j]
             acc[0] += vw
@@ -60,7 +61,7 @@ def make_wall_update(state, grid, W, inverse_eos, setup, acceleration, adami: bo
                 acc[5] += p[j] * w
                 acc[6] += rho[j] * acceleration().dot(xij) * w
         if ti.static(colour):  # buffer particles carry their phase too
-            if carries_phase(kind[j]) and visible(i, xij):
+            if carries_phase(kind[j]) and seen:
                 vw = W(r) * vol[j]
                 acc[7] += ti.cast(phase[j], real) * vw
                 acc[8] += vw
