@@ -10,9 +10,12 @@
 # lattice holds like an elastic-plastic solid whose yield stress grows with p0 and falls with the
 # kernel width (benchmarks/u_tube.py): at the thesis' h = 1.5 Δp and p0 = B the column stops at
 # 24 % of Jurin, at h = 2.5 Δp it reaches 67 % (benchmarks/results/capillary-rise-sph-kernel-
-# width.md); the rest: with 20 particles across the gap the SPH's equilibrium lies below Jurin
-# (a column started above it falls below). A finer lattice must keep the plates' faces between
-# particle rows (84 across; 90 is refused). The plates (5 Δp) are thinner than two supports; their
+# width.md); the rest is resolution: the SPH's equilibrium lies below Jurin (a column started
+# above it falls below) and two resolutions fit first-order convergence to it: 4.77 mm
+# (33 % short) at 60 across, 5.46 mm (23.5 %) at `--set sph.resolution=84` (28 across the gap,
+# 52 min), Richardson 7.19 mm = Jurin + 0.7 % (benchmarks/results/capillary-rise-sph-
+# resolution.md); 4 % would need ≈ 490 across. A finer lattice must keep the plates' faces on
+# lattice lines (90 is refused). The plates (5 Δp) are thinner than two supports; their
 # particles average only the fluid of their own face (geometry/box.py side vectors). Plates are
 # wall particles, a third CSF-Π phase with σ^{s,gas} = σ cos θ (sph/surface_tension.py).
 name: capillary-rise-sph
