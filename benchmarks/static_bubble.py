@@ -35,10 +35,14 @@ def main() -> None:
     p.add_argument("--resolutions", type=int, nargs="+", default=[60, 100, 200])
     p.add_argument("--set", action="append", default=[])
     p.add_argument("--suffix", default="")
+    p.add_argument("--keep", type=Path, default=None,
+                   help="keep each run's directory (series, summary) under this folder and show "
+                        "its progress line, for runs of hours")
     args = p.parse_args()
     RESULTS.mkdir(exist_ok=True)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
+        runs = args.keep or Path(tmp)
         for pair in args.pairs:
             errors = []
             for n in args.resolutions:
@@ -46,7 +50,8 @@ def main() -> None:
                                  [f"{args.method}.resolution={n}", "output.frames=false",
                                   "output.vtk=false", *args.set])
                 try:
-                    s = run(case, Path(tmp) / f"{pair}-{n}", progress=False).summary
+                    s = run(case, runs / f"{pair}-{n}", overwrite=True,
+                            progress=args.keep is not None).summary
                 except InstabilityError as exc:
                     rows.append((pair, n, "unstable", str(exc).split(" — ")[-1][:120]))
                     print(f"({pair}) {n}²: unstable — {exc}", flush=True)

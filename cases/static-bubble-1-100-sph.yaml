@@ -21,6 +21,9 @@ boundaries:
   top: {type: periodic}
 time: {t_end: 3.0}
 reference: {velocity: 0.01, length: 0.33}   # static case: only sets the Mach check
-sph: {resolution: 60, h_over_dp: 2.0, background_pressure: 1.0}
+# ν_heavy = 20.3 m²/s puts the explicit viscous limit 0.125 h²/ν 51 × (60²) to 84 × (100²)
+# below the acoustic one (440 000 steps for 3 s at 60²): the viscous term takes RKL2 super time
+# steps instead (sph/viscous_stepping.py; 14 / 18 stages), 8 593 steps at 60².
+sph: {resolution: 60, h_over_dp: 2.0, background_pressure: 1.0, viscous_time_stepping: rkl2}
 output: {interval: 0.25, frame_quantity: phase, streamlines: false}
 analysis: {laplace: true}

@@ -289,6 +289,70 @@ def test_moving_wall_gives_couette_profile(f64):
     assert relative_l2(u, y) < 0.02
 
 
+def test_rkl2_coefficients_are_stable_and_second_order():
+    """RKL2 (Meyer et al. 2014): the s-stage amplification R(x) of y' = −λy over τ (x = λτ)
+    keeps |R| ≤ 1 up to the bound x = (s² + s − 2)/2 (forward Euler: 2) and matches e^{−x} to
+    O(x³)."""
+    from taichi_flow.sph.viscous_stepping import rkl2_coefficients, rkl2_stages
+
+    def amplification(s, x):
+        y0 = np.ones_like(x)
+        coeffs = rkl2_coefficients(s)
+        prev, y = y0, y0 - coeffs[0][2] * x * y0
+        for mu, nu, mu_t, gamma_t in coeffs[1:]:
+            prev, y = y, mu * y + nu * prev + (1 - mu - nu) * y0 - mu_t * x * y \
+                - gamma_t * x * y0
+        return y
+
+    for s in (2, 5, 14, 22):
+        x = np.linspace(0.0, (s * s + s - 2) / 2.0, 4001)
+        assert np.abs(amplification(s, x)).max() <= 1.0 + 1e-12
+        small = np.array([1e-2, 2e-2])
+        err = np.abs(amplification(s, small) - np.exp(-small))
+        assert err[1] / err[0] == pytest.approx(8.0, rel=0.05)  # third-order local error
+    assert [rkl2_stages(r) for r in (0.5, 1.0, 1.01, 51.2, 119.0)] == [2, 2, 3, 14, 22]
+
+
+def test_rkl2_viscous_stages_match_explicit_couette_start_up(f64):
+    """Impulsively started Couette flow at 0.1 and 0.3 H²/ν, the viscous limit 16 × below the
+    acoustic one: the RKL2 split (8 stages, 1/16 of the steps) follows the analytic series
+    u/U = y/H − (2/π) Σ (−1)^{k+1}/k sin(kπy/H) e^{−k²π²νt/H²} as the explicit run does."""
+    from taichi_flow.analysis.particles import shepard_sample
+    from taichi_flow.sph.solver import SPHSolver
+
+    nu, c, n = 5.0, 10.0, 32
+    y = (np.arange(16) + 0.5) / 16
+    pts = np.column_stack([np.full_like(y, 0.375), y])
+    k = np.arange(1, 400)[:, None]
+    results, times = {}, (0.1 / nu, 0.3 / nu)
+    for scheme in ("rkl2", "explicit"):  # the explicit run stops at the RKL2 run's times
+        case = sph_case(f"sph.resolution={n}", "time.t_end=1.0", f"sph.sound_speed={c}",
+                        f"sph.viscous_time_stepping={scheme}",
+                        domain={"size": [0.75, 1.0]},
+                        boundaries={"left": {"type": "periodic"}, "right": {"type": "periodic"},
+                                    "bottom": {"type": "wall"},
+                                    "top": {"type": "wall", "velocity": [1.0, 0.0]}},
+                        fluid={"density": 1000.0, "viscosity": nu})
+        solver = SPHSolver(case)
+        profiles, reached = [], []
+        for t in times:
+            solver.step(int(round(t / solver.dt)) - solver.steps)
+            u = shepard_sample(solver.snapshot(), pts, "u")[:, 0]
+            exact = y - 2 / np.pi * np.sum((-1.0) ** (k + 1) / k * np.sin(k * np.pi * y)
+                                           * np.exp(-(k * np.pi) ** 2 * nu * solver.time), 0)
+            profiles.append((u, exact))
+            reached.append(solver.time)
+        results[scheme] = (solver.setup, profiles)
+        times = reached
+    explicit_setup, rkl2_setup = results["explicit"][0], results["rkl2"][0]
+    assert rkl2_setup.viscous_stages == 8 and explicit_setup.viscous_stages == 0
+    assert rkl2_setup.dt / explicit_setup.dt == pytest.approx(16.0, rel=1e-9)
+    for (u_e, exact), (u_r, _) in zip(results["explicit"][1], results["rkl2"][1], strict=True):
+        assert np.abs(u_e - exact).max() < 3e-3  # measured 8.8e-4 / 4.8e-4
+        assert np.abs(u_r - exact).max() < 3e-3
+        assert np.abs(u_r - u_e).max() < 1e-3
+
+
 def test_run_keeps_its_largest_acceleration_against_the_force_limit(f64):
     """The kernel keeps max |a| of the fluid over every step; a run whose forces outgrow the
     constant Δt (0.25 √(h/|a|) < Δt, eq. 2.6.5) stops with a diagnosis. Here the body-force

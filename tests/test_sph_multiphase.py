@@ -94,6 +94,47 @@ def test_surface_tension_and_pressure_conserve_momentum():
     assert scale > 0 and np.abs(momentum).max() / scale < 1e-12
 
 
+def test_rkl2_viscous_stages_conserve_momentum_and_follow_the_explicit_bubble():
+    """The (1, 100) bubble (ν_heavy 20.3 m²/s, viscous limit 20 × below the acoustic one at
+    24²): the RKL2 kick (9 stages, 1/20 of the steps) conserves momentum to round-off, and its
+    square relaxes as the explicit run's does (n = 4 shape moment and kinetic energy at 0.1 s;
+    at 60² and 0.5 s the two agree to 4 digits, benchmarks/results/static-bubble-sph-1-100-
+    rkl2.md). A split "forces, then diffuse" step relaxed the shape ≈ 4 × too fast."""
+    def shape_and_energy(solver):
+        st = solver.state
+        x, u, m, phase = (st.numpy(k) for k in ("x", "u", "m", "phase"))
+        d = x[phase == 1] - x[phase == 1].mean(axis=0)
+        r4, phi = np.hypot(*d.T) ** 4, np.arctan2(d[:, 1], d[:, 0])
+        return np.mean(r4 * np.cos(4 * phi)) / np.mean(r4), 0.5 * (m * (u ** 2).sum(1)).sum()
+
+    sets = ["sph.resolution=24", "time.t_end=0.1"]
+    runs = {}
+    for scheme in ("explicit", "rkl2"):  # one at a time: backend.init resets the fields
+        solver = _solver("static-bubble-1-100-sph.yaml",
+                         sets + [f"sph.viscous_time_stepping={scheme}"])
+        start = shape_and_energy(solver)[0]
+        solver.step(solver.total_steps)
+        runs[scheme] = (solver.setup.viscous_stages, solver.total_steps,
+                        *shape_and_energy(solver))
+    (stages_e, steps_e, a_e, ke_e), (stages_r, steps_r, a_r, ke_r) = runs.values()
+    assert stages_r == 9 and stages_e == 0 and steps_e / steps_r > 19
+    assert abs(start - a_e) > 0.03  # the square has relaxed measurably (0.042) ...
+    assert abs(a_r - a_e) < 0.01 * abs(start - a_e)  # ... and both alike (0.2 %)
+    assert ke_r == pytest.approx(ke_e, rel=5e-3)  # 0.05 %
+
+    rkl2 = solver
+    st = rkl2.state
+    rng = np.random.default_rng(5)
+    u0 = 1e-3 * rng.standard_normal((st.n, 2))
+    st.load(u=u0, v_half=u0)
+    m = st.numpy("m")
+    p_before = (m[:, None] * u0).sum(axis=0)
+    rkl2.step(20)
+    u = st.numpy("u")
+    p_after = (m[:, None] * u).sum(axis=0)
+    assert np.abs(p_after - p_before).max() / (m[:, None] * np.abs(u)).sum() < 1e-12
+
+
 def test_static_bubble_pressure_jump_short_run(tmp_path):
     case = load_case(CASES / "static-bubble-5-2-sph.yaml",
                      QUICK + ["sph.resolution=40", "time.t_end=0.6"])

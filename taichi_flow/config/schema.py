@@ -302,6 +302,11 @@ class SPH(Strict):
     clamp_negative_pressure: bool = Field(False, description=(
         "use max(p, 0) in the forces (free-surface flows with p0 = 0: no tensile sticking)"))
     eta: float = Field(0.01, gt=0, le=0.1, description="viscous-term η / h")
+    viscous_time_stepping: Literal["explicit", "rkl2"] = Field("explicit", description=(
+        "explicit: the viscous limit 0.125 h²/ν joins the time-step minimum (eq. 2.6.4); rkl2: "
+        "the viscous term takes s Runge–Kutta–Legendre stages per step (Meyer et al. 2014) and "
+        "Δt is the acoustic / capillary / body-force minimum (for very viscous scenes, e.g. the "
+        "(1, 100) bubble, whose viscous limit is 50–120 × below the others)"))
     kernel_correction: bool = False
     artificial_viscosity: float = Field(0.0, ge=0, le=1.0, description="Monaghan α")
     density_diffusion: float = Field(0.0, ge=0, le=1.0,

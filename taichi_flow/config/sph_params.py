@@ -4,7 +4,8 @@ Everything is SI. Spacing Δp = Ly / sph.resolution, h = h_over_dp Δp, sound sp
 rule (thesis eq. 4.2.2, single phase: eq. 2.2.6), background pressure p0 = C c² ρ0/γ (eq. 2.4.6;
 with surface tension at least k σ δ_flat, tension_pressure_floor), particle mass m = ρ0/Θ_lattice
 so that ρ = ρ0 exactly on the initial lattice, and the constant time step as the minimum of the
-viscous, body-force and acoustic limits (eq. 2.6.4-2.6.5).
+viscous, body-force and acoustic limits (eq. 2.6.4-2.6.5; without the viscous one under
+sph.viscous_time_stepping: rkl2, which takes as many RKL2 stages as that step needs).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..sph.kernels import lattice_interface_delta, lattice_number_density, spec
+from ..sph.viscous_stepping import rkl2_stages
 from .units import UnitError, spacing_and_count
 
 DT_VISCOUS, DT_BODY_FORCE, DT_ACOUSTIC, DT_SURFACE_TENSION = 0.125, 0.25, 0.25, 0.25
@@ -46,6 +48,7 @@ class SPHSetup:
     c_phase: tuple = ()
     sigma: float = 0.0
     interface_epsilon: float = 0.0  # Pa; 0 = no interface correction
+    viscous_stages: int = 0  # RKL2 stages per step (sph.viscous_time_stepping); 0 = explicit
 
 
 def sound_speed_terms(case) -> dict:
@@ -120,7 +123,12 @@ def derive_sph(case) -> SPHSetup:
         light = min(f.density for f in fluids)
         limits["surface_tension"] = DT_SURFACE_TENSION * math.sqrt(
             h**3 * light / (2.0 * math.pi * sigma))
-    dt = min(limits.values())
+    stages = 0
+    if s.viscous_time_stepping == "rkl2":  # sph/viscous_stepping.py: Δt without the ν limit
+        dt = min(v for k, v in limits.items() if k != "viscous")
+        stages = rkl2_stages(dt / limits["viscous"])
+    else:
+        dt = min(limits.values())
     p0 = s.background_pressure * B
     if sigma > 0 and p0 > 0:
         p0 = max(p0, tension_pressure_floor(case, dp))
@@ -133,7 +141,8 @@ def derive_sph(case) -> SPHSetup:
                     rho0_phase=tuple(f.density for f in fluids),
                     mu_phase=tuple(f.density * f.viscosity for f in fluids),
                     mass_phase=tuple(f.density / theta for f in fluids), c_phase=c_phase,
-                    sigma=sigma, interface_epsilon=_interface_epsilon(case, h))
+                    sigma=sigma, interface_epsilon=_interface_epsilon(case, h),
+                    viscous_stages=stages)
 
 
 def flat_interface_delta(case, dp: float) -> float:

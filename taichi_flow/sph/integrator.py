@@ -12,9 +12,12 @@ scales the new velocities during an optional settling phase (dynamic relaxation)
 import taichi as ti
 
 
-def make_leapfrog(state, periodic, lengths, continuity: bool, shifting: bool = False):
+def make_leapfrog(state, periodic, lengths, continuity: bool, shifting: bool = False,
+                  predictor: bool = True):
     """``advance(i, dt, first, damping)``; with ``shifting`` the particle also moves by
-    state.shift (sph/shifting.py) after the drift."""
+    state.shift (sph/shifting.py) after the drift. ``predictor=False`` (RKL2 viscous stages,
+    sph/viscous_stepping.py, whose a is the mean over the kick) keeps u^{n+1} = u^{n+1/2}: the
+    ½Δt a extrapolation would overshoot the modes the stages damp stiffly."""
     x, u, v_half, a, rho = state.x, state.u, state.v_half, state.a, state.rho
     shift = state.shift
     drho, drho_prev = (state.drho, state.drho_prev) if continuity else (None, None)
@@ -36,7 +39,10 @@ def make_leapfrog(state, periodic, lengths, continuity: bool, shifting: bool = F
             xi[1] -= ly * ti.floor(xi[1] / ly)
         x[i] = xi
         v_half[i] = damping * vh
-        u[i] = damping * (vh + 0.5 * dt * ai)
+        if ti.static(predictor):
+            u[i] = damping * (vh + 0.5 * dt * ai)
+        else:
+            u[i] = damping * vh
         if ti.static(continuity):
             rate = 1.5 * drho[i] - 0.5 * drho_prev[i]
             if first:

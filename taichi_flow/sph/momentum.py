@@ -22,12 +22,36 @@ from ..geometry import FLUID
 from .state import carries_phase
 
 
-def make_accelerations(state, grid, F, setup, flags, real):
-    u, m, vol, rho, p, kind = state.u, state.m, state.vol, state.rho, state.p, state.kind
-    L, phase, tension = state.L, state.phase, state.tension
-    mu, h, c = setup.mu, setup.h, setup.c
+def make_viscous_coefficient(state, setup, flags, real):
+    """``k(i, j, x_ab, r, ∇_a W_ab)`` = μ_ab (Θ_a⁻² + Θ_b⁻²)(x_ab·∇_a W_ab)/(r² + η²) ≤ 0, the
+    weight of u_ab in the viscous pair term (symmetric in a, b: the term is a graph Laplacian
+    of u, which sph/viscous_stepping.py integrates on its own)."""
+    vol, phase, kind = state.vol, state.phase, state.kind
+    mu, h = setup.mu, setup.h
     two_phase = len(setup.mu_phase) == 2
     mu_fluid, mu_second = (setup.mu_phase if two_phase else (mu, mu))
+    eta2 = (flags.eta * h) ** 2
+
+    @ti.func
+    def coefficient(i, j, xij, r, grad):
+        x_grad = xij.dot(grad) / (r * r + eta2)  # = F r²/(r² + η²)
+        mu_ij = ti.cast(mu, real)
+        if ti.static(two_phase):
+            mu_i = ti.select(phase[i] == 0, mu_fluid, mu_second)
+            mu_j = ti.select(phase[j] == 0, mu_fluid, mu_second)
+            mu_ij = ti.select(carries_phase(kind[j]), 2.0 * mu_i * mu_j / (mu_i + mu_j), mu_i)
+        return mu_ij * (vol[i] * vol[i] + vol[j] * vol[j]) * x_grad
+
+    return coefficient
+
+
+def make_accelerations(state, grid, F, setup, flags, real, viscous: bool = True):
+    """``accelerations(i)``; ``viscous=False`` leaves the viscous term to
+    sph/viscous_stepping.py (sph.viscous_time_stepping: rkl2)."""
+    u, m, vol, rho, p, kind = state.u, state.m, state.vol, state.rho, state.p, state.kind
+    L, phase, tension = state.L, state.phase, state.tension
+    h, c = setup.h, setup.c
+    two_phase = len(setup.mu_phase) == 2
     capillary = tension is not None
     eps_corr = setup.interface_epsilon
     interface_correction = two_phase and eps_corr > 0
@@ -35,6 +59,7 @@ def make_accelerations(state, grid, F, setup, flags, real):
     av_alpha, delta = flags.artificial_viscosity, flags.density_diffusion
     correction, continuity = flags.kernel_correction, flags.continuity
     av_eps2 = 0.01 * h * h
+    viscous_coefficient = make_viscous_coefficient(state, setup, flags, real)
 
     @ti.func
     def pair(i, j, xij, r, acc: ti.template()):
@@ -54,13 +79,9 @@ def make_accelerations(state, grid, F, setup, flags, real):
             vr = ti.min(uij.dot(xij), 0.0)
             q = -av_alpha * 0.5 * (rho[i] + rho[j]) * c * h * vr / (r * r + av_eps2)
             pair_p += 0.5 * q * (inv_ti2 + inv_tj2)
-        x_grad = xij.dot(grad) / (r * r + eta2)  # = F r²/(r² + η²)
-        mu_ij = ti.cast(mu, real)
-        if ti.static(two_phase):
-            mu_i = ti.select(phase[i] == 0, mu_fluid, mu_second)
-            mu_j = ti.select(phase[j] == 0, mu_fluid, mu_second)
-            mu_ij = ti.select(carries_phase(kind[j]), 2.0 * mu_i * mu_j / (mu_i + mu_j), mu_i)
-        force = -pair_p * gp + (mu_ij * (inv_ti2 + inv_tj2) * x_grad) * uij
+        force = -pair_p * gp
+        if ti.static(viscous):
+            force += viscous_coefficient(i, j, xij, r, grad) * uij
         if ti.static(capillary):
             force -= (tension[i] * inv_ti2 + tension[j] * inv_tj2) @ gp
         if ti.static(interface_correction):  # fluid pairs of unlike phases push apart
@@ -71,6 +92,7 @@ def make_accelerations(state, grid, F, setup, flags, real):
         if ti.static(continuity):
             rate = rho[i] * vj * uij.dot(grad)
             if ti.static(delta > 0):
+                x_grad = xij.dot(grad) / (r * r + eta2)
                 rate -= delta * h * c * vj * 2.0 * (rho[j] - rho[i]) * x_grad
             acc[2] += rate
         acc[3] += 1.0

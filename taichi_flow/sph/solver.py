@@ -2,7 +2,9 @@
 
 One kernel launch per time step runs, as sequential parallel loops: the cell-grid build, the
 number density and EOS of the fluid, the wall (ghost) extrapolation, the optional gradient
-correction, the pair forces and the leapfrog update. Every ``sph.reorder_interval`` steps the
+correction, the pair forces and the leapfrog update (with sph.viscous_time_stepping: rkl2, the
+RKL2 viscous stages of sph/viscous_stepping.py run as launches of their own between the other
+forces and the leapfrog). Every ``sph.reorder_interval`` steps the
 particles are permuted into cell order. Options a case does not use (continuity equation,
 δ-SPH, artificial viscosity, gradient correction, Adami wall pressure, periodic axes, gravity)
 are compile-time switches.
@@ -38,6 +40,7 @@ from .neighbours import CellGrid
 from .shifting import make_shifting
 from .state import ParticleState
 from .surface_tension import make_capillary_tensor
+from .viscous_stepping import ViscousStepping
 
 
 def wall_contact_tension(case, layout, sigma: float) -> np.ndarray:
@@ -140,8 +143,11 @@ class SPHSolver:
                                        s.wall_pressure == "adami", real)
         correction = make_gradient_correction(st, grid, F, real) if s.kernel_correction \
             else None
-        accelerations = make_accelerations(st, grid, F, setup, flags, real)
-        leapfrog = make_leapfrog(st, periodic, lengths, self.continuity, s.shifting)
+        viscous_stages = setup.viscous_stages
+        accelerations = make_accelerations(st, grid, F, setup, flags, real,
+                                           viscous=viscous_stages == 0)
+        leapfrog = make_leapfrog(st, periodic, lengths, self.continuity, s.shifting,
+                                 predictor=setup.viscous_stages == 0)
         shifting = s.shifting
         displacement = make_shifting(st, grid, F, setup, s.shifting_coefficient,
                                      s.shifting_alpha_n, real) if shifting else None
@@ -251,6 +257,18 @@ class SPHSolver:
             density_loop(n)
             wall_loop(n)
 
+        self.viscous = None
+        if viscous_stages:  # RKL2 viscous stages between the other forces and the leapfrog
+            self.viscous = ViscousStepping(st, grid, F, setup, flags, boundary_update,
+                                           viscous_stages, real)
+
+            def split_advance(n, dt, first, damping):
+                """One step: fluid state, the other forces, s viscous stages, leapfrog."""
+                fluid_state(n)
+                pass_forces(n)
+                self.viscous.advance(n, dt, first)
+                pass_integrate(n, dt, first, damping)
+
         @ti.kernel
         def pass_density(n: ti.i32):
             density_loop(n)
@@ -272,8 +290,11 @@ class SPHSolver:
                         "density": lambda n, dt, first: pass_density(n),
                         "walls": lambda n, dt, first: pass_walls(n),
                         "forces": lambda n, dt, first: pass_forces(n),
+                        **({"viscous_stages": lambda n, dt, first: self.viscous.advance(n, dt,
+                                                                                    first)}
+                           if self.viscous is not None else {}),
                         "integration": lambda n, dt, first: pass_integrate(n, dt, first, 1.0)}
-        self._advance = advance
+        self._advance = split_advance if self.viscous is not None else advance
         self._fluid_state = fluid_state
         self.reset()
 
@@ -566,6 +587,7 @@ class SPHSolver:
                 "sound_speed_terms": s.sound_speed_terms, "B": s.B, "p0": s.p0,
                 "mass": s.mass, "theta_lattice": s.theta_lattice, "dt": s.dt,
                 "dt_limits": s.dt_limits, "density": self.case.sph.density,
+                **({"viscous_rkl2_stages": s.viscous_stages} if s.viscous_stages else {}),
                 **({"second_fluid_particles": int(self.phase.sum()), "sigma": s.sigma,
                     "sound_speed_phase": list(s.c_phase), "mass_phase": list(s.mass_phase),
                     "mu_phase": list(s.mu_phase)} if self.two_phase else {}),

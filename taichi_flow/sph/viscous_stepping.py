@@ -1,0 +1,116 @@
+"""Runge–Kutta–Legendre super time stepping of the viscous term (RKL2: Meyer, Balsara & Aslam
+2014, J. Comput. Phys. 257, 594, eqs. 16–17), for scenes whose explicit viscous limit
+Δt_ν = 0.125 h²/ν (eq. 2.6.4) lies far below the acoustic and capillary ones.
+
+The viscous pair term of sph/momentum.py, (1/m_a) Σ_b k_ab u_ab with k_ab ≤ 0 symmetric
+(momentum.make_viscous_coefficient), is a linear operator M u with a real non-positive spectrum.
+With the step's other accelerations f (pressure, capillary, body force, evaluated once at x^n)
+the stages are the leapfrog's kick: they advance dv/dt = M v + f from v^{n−1/2} over τ = Δt
+(from u^0 over ½Δt on the first step) at second order,
+  Y_1 = Y_0 + μ̃_1 τ (M Y_0 + f),
+  Y_j = μ_j Y_{j−1} + ν_j Y_{j−2} + (1 − μ_j − ν_j) Y_0 + μ̃_j τ (M Y_{j−1} + f)
+        + γ̃_j τ (M Y_0 + f),
+with M at x^n, and the leapfrog takes a = (Y_s − Y_0)/τ, so that v^{n+1/2} = Y_s, and keeps
+u^{n+1} = v^{n+1/2} (sph/integrator.py, predictor off). f stays inside the stages on purpose:
+where viscosity balances the forcing (a viscous bubble relaxing, Stokes flow), a split "forces,
+then diffuse" step settles at v = τ f instead of −M⁻¹f and under-damps every mode with
+ν k² τ ≳ 1 (measured: the (1, 100) bubble's n = 4 shape mode relaxed 4 × too fast); a steady
+M v + f = 0 leaves every stage at Y_0. Walls and inlet particles re-extrapolate their ghost
+velocity from each stage, outlet particles keep theirs. Each stage is one launch costing one
+neighbour sweep of the viscous term alone.
+"""
+
+import taichi as ti
+
+from ..geometry import FLUID, OUTLET
+from .momentum import make_viscous_coefficient
+
+
+def rkl2_stages(ratio: float) -> int:
+    """Fewest stages s ≥ 2 whose stability bound (s² + s − 2)/4 covers τ/Δt_ν = ``ratio``."""
+    s = 2
+    while (s * s + s - 2) / 4.0 < ratio:
+        s += 1
+    return s
+
+
+def rkl2_coefficients(s: int) -> list[tuple[float, float, float, float]]:
+    """(μ_j, ν_j, μ̃_j, γ̃_j) of stages j = 1 … s (eq. 17; stage 1 uses μ̃_1 only), with
+    b_0 = b_1 = b_2 = 1/3, b_j = (j² + j − 2)/(2j(j + 1)), a_j = 1 − b_j, w_1 = 4/(s² + s − 2)."""
+    if s < 2:
+        raise ValueError(f"RKL2 needs s ≥ 2 stages, got {s}")
+    b = [1.0 / 3.0] * 3 + [(j * j + j - 2) / (2.0 * j * (j + 1)) for j in range(3, s + 1)]
+    w1 = 4.0 / (s * s + s - 2)
+    out = [(0.0, 0.0, b[1] * w1, 0.0)]
+    for j in range(2, s + 1):
+        mu = (2.0 * j - 1.0) / j * b[j] / b[j - 1]
+        nu = -(j - 1.0) / j * b[j] / b[j - 2]
+        out.append((mu, nu, mu * w1, -(1.0 - b[j - 1]) * mu * w1))
+    return out
+
+
+class ViscousStepping:
+    """``advance(n, Δt, first)``: the RKL2 kick of one step over the first n particles.
+    ``boundary_update(i)`` is the solver's wall / inlet extrapolation of particle i."""
+
+    def __init__(self, state, grid, F, setup, flags, boundary_update, stages: int, real):
+        self.coefficients = rkl2_coefficients(stages)
+        coefficient = make_viscous_coefficient(state, setup, flags, real)
+        u, v_half, a, m, kind = state.u, state.v_half, state.a, state.m, state.kind
+        # Y_0, M Y_0 + f, Y_{j−2} and M Y_{j−1} + f: per-step scratch, not carried by reorders
+        y0, rate0, y_prev, rate = (ti.Vector.field(2, real, state.capacity) for _ in range(4))
+
+        @ti.kernel
+        def start(n: ti.i32, first: ti.i32):
+            """Y_0 = v^{n−1/2} (u^0 on the first step), held in u for the pair sweeps."""
+            for i in range(n):
+                if kind[i] == FLUID:
+                    y0[i] = u[i] if first else v_half[i]
+                    u[i] = y0[i]
+
+        @ti.func
+        def pair(i, j, xij, r, acc: ti.template()):
+            force = coefficient(i, j, xij, r, F(r) * xij) * (u[i] - u[j])
+            acc[0] += force[0]
+            acc[1] += force[1]
+
+        @ti.kernel
+        def stage(n: ti.i32, first: ti.i32, mu: real, nu: real, mu_t: real, gamma_t: real):
+            """Stage j: ghost velocities of Y_{j−1}, M Y_{j−1} + f, then Y_j (τ in μ̃, γ̃)."""
+            for i in range(n):
+                if kind[i] != FLUID and kind[i] != OUTLET:
+                    boundary_update(i)
+            for i in range(n):
+                if kind[i] == FLUID:
+                    acc = ti.Vector([0.0, 0.0], dt=real)
+                    grid.for_each_neighbour(i, pair, acc)
+                    rate[i] = acc / m[i] + a[i]
+            for i in range(n):
+                if kind[i] == FLUID:
+                    if first:
+                        rate0[i] = rate[i]
+                        y_prev[i] = u[i]
+                        u[i] += mu_t * rate[i]
+                    else:
+                        y = mu * u[i] + nu * y_prev[i] + (1.0 - mu - nu) * y0[i] \
+                            + mu_t * rate[i] + gamma_t * rate0[i]
+                        y_prev[i] = u[i]
+                        u[i] = y
+
+        @ti.kernel
+        def finish(n: ti.i32, tau: real):
+            """a = (Y_s − Y_0)/τ, the kick's mean acceleration, for the leapfrog."""
+            for i in range(n):
+                if kind[i] == FLUID:
+                    a[i] = (u[i] - y0[i]) / tau
+
+        self._start, self._stage, self._finish = start, stage, finish
+
+    def advance(self, n: int, dt: float, first: int) -> None:
+        """The kick's stages; state.a (the other forces of x^n on entry) becomes its mean
+        acceleration."""
+        tau = 0.5 * dt if first else dt
+        self._start(n, first)
+        for j, (mu, nu, mu_t, gamma_t) in enumerate(self.coefficients):
+            self._stage(n, int(j == 0), mu, nu, mu_t * tau, gamma_t * tau)
+        self._finish(n, tau)
