@@ -4,7 +4,7 @@ Runs a case twice, with ``sph.viscous_time_stepping`` explicit and rkl2 (sph/vis
 to the same time, and prints per scheme: steps, RKL2 stages, compute seconds, kinetic energy,
 max |u|, and for a bubble the Laplace jump and the n = 4 shape moment ⟨r⁴ cos 4φ⟩/⟨r⁴⟩ of the
 second fluid (the square's corners relaxing). Example (benchmarks/results/
-static-bubble-sph-1-100-rkl2.md):
+static-bubble-sph-1-100-rkl2-vs-explicit.md):
 
     python benchmarks/viscous_stepping.py cases/static-bubble-1-100-sph.yaml --t-end 0.5 \
         --set backend.threads=1
