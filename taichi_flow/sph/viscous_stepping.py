@@ -16,8 +16,8 @@ where viscosity balances the forcing (a viscous bubble relaxing, Stokes flow), a
 then diffuse" step settles at v = τ f instead of −M⁻¹f and under-damps every mode with
 ν k² τ ≳ 1 (measured: the (1, 100) bubble's n = 4 shape mode relaxed 4 × too fast); a steady
 M v + f = 0 leaves every stage at Y_0. Walls and inlet particles re-extrapolate their ghost
-velocity from each stage, outlet particles keep theirs. Each stage is one launch costing one
-neighbour sweep of the viscous term alone.
+velocity from each stage, outlet particles keep theirs. Each stage is one launch: a wall sweep
+(if the scene has walls) and one neighbour sweep of the viscous term alone.
 """
 
 import taichi as ti
