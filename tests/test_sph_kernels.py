@@ -293,7 +293,7 @@ def test_rkl2_coefficients_are_stable_and_second_order():
     """RKL2 (Meyer et al. 2014): the s-stage amplification R(x) of y' = −λy over τ (x = λτ)
     keeps |R| ≤ 1 up to the bound x = (s² + s − 2)/2 (forward Euler: 2) and matches e^{−x} to
     O(x³)."""
-    from taichi_flow.sph.viscous_stepping import rkl2_coefficients, rkl2_stages
+    from taichi_flow.sph.rkl2 import rkl2_coefficients, rkl2_stages
 
     def amplification(s, x):
         y0 = np.ones_like(x)

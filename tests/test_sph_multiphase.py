@@ -99,7 +99,8 @@ def test_rkl2_viscous_stages_conserve_momentum_and_follow_the_explicit_bubble():
     24²): the RKL2 kick (9 stages, 1/20 of the steps) conserves momentum to round-off, and its
     square relaxes as the explicit run's does (n = 4 shape moment and kinetic energy at 0.1 s;
     at 60² and 0.5 s the two agree to 4 digits, benchmarks/results/
-    static-bubble-sph-1-100-rkl2-vs-explicit.md). A split "forces, then diffuse" step relaxed the shape ≈ 4 × too fast."""
+    static-bubble-sph-1-100-rkl2-vs-explicit.md). A split "forces, then diffuse" step relaxed
+    the shape ≈ 4 × too fast."""
     def shape_and_energy(solver):
         st = solver.state
         x, u, m, phase = (st.numpy(k) for k in ("x", "u", "m", "phase"))

@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..sph.kernels import lattice_interface_delta, lattice_number_density, spec
-from ..sph.viscous_stepping import rkl2_stages
+from ..sph.rkl2 import rkl2_stages
 from .units import UnitError, spacing_and_count
 
 DT_VISCOUS, DT_BODY_FORCE, DT_ACOUSTIC, DT_SURFACE_TENSION = 0.125, 0.25, 0.25, 0.25
