@@ -8,7 +8,7 @@ failure and its step are recorded. The heavier, more viscous fluid is `fluid` (�
 ρ = 1). A fixed step count, not a fixed time: the light phase's c grows as √(density ratio), so
 Δt shrinks with it. Writes benchmarks/results/stability-sph.md and .png.
 
-    python benchmarks/stability_sph.py [--steps 4000] [--n 32] [--variant shifting]
+    python benchmarks/stability_sph.py [--steps 4000] [--n 32] [--variant shifting|rkl2]
 """
 
 from __future__ import annotations
@@ -88,11 +88,12 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--steps", type=int, default=4000)
     p.add_argument("--n", type=int, default=32)
-    p.add_argument("--variant", choices=("default", "shifting", "interface_correction"),
-                   default="default")
+    p.add_argument("--variant", choices=("default", "shifting", "interface_correction", "rkl2"),
+                   default="default", help="rkl2: RKL2 viscous stages (sph/viscous_stepping.py)")
     args = p.parse_args()
     extra = {"default": {}, "shifting": {"shifting": True},
-             "interface_correction": {"interface_correction": "auto"}}[args.variant]
+             "interface_correction": {"interface_correction": "auto"},
+             "rkl2": {"viscous_time_stepping": "rkl2"}}[args.variant]
     suffix = "" if args.variant == "default" else f"-{args.variant}"
     backend.init(arch="cpu", precision="f64")
     RESULTS.mkdir(exist_ok=True)
