@@ -18,19 +18,16 @@ from pathlib import Path
 
 import numpy as np
 
+from taichi_flow.analysis.bubbles import shape_moment
 from taichi_flow.config.loading import load_case
 from taichi_flow.simulation import run
 
 
-def shape_moment(snapshot: dict) -> float:
-    """⟨r⁴ cos 4φ⟩/⟨r⁴⟩ of the second fluid about its centroid (−0.45 for the lattice square,
-    0 for a circle)."""
-    f = snapshot["fields"]  # phase field: 1 = fluid, 0 = second fluid
+def bubble_shape(snapshot: dict) -> float:
+    """analysis.bubbles.shape_moment of the second fluid (phase field 0) of a snapshot."""
+    f = snapshot["fields"]
     second = (np.asarray(f["phase"]) < 0.5) & (np.asarray(f["kind"]) == 0)
-    x = np.asarray(snapshot["positions"])[second]
-    d = x - x.mean(axis=0)
-    r4, phi = np.hypot(*d.T) ** 4, np.arctan2(d[:, 1], d[:, 0])
-    return float(np.mean(r4 * np.cos(4 * phi)) / np.mean(r4))
+    return shape_moment(np.asarray(snapshot["positions"])[second])
 
 
 def main() -> None:
@@ -56,7 +53,7 @@ def main() -> None:
                    "max_speed": s["diagnostics"]["max_speed"]}
             if "laplace_dp" in m:
                 row.update(laplace_dp=m["laplace_dp"], laplace_rel_error=m["laplace_rel_error"],
-                           shape_moment=shape_moment(result.snapshot))
+                           shape_moment=bubble_shape(result.snapshot))
             rows[scheme] = row
             print(scheme, json.dumps(row), flush=True)
     e, r = rows["explicit"], rows["rkl2"]

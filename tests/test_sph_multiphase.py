@@ -101,12 +101,12 @@ def test_rkl2_viscous_stages_conserve_momentum_and_follow_the_explicit_bubble():
     at 60² and 0.5 s the two agree to 4 digits, benchmarks/results/
     static-bubble-sph-1-100-rkl2-vs-explicit.md). A split "forces, then diffuse" step relaxed
     the shape ≈ 4 × too fast."""
+    from taichi_flow.analysis.bubbles import shape_moment
+
     def shape_and_energy(solver):
         st = solver.state
         x, u, m, phase = (st.numpy(k) for k in ("x", "u", "m", "phase"))
-        d = x[phase == 1] - x[phase == 1].mean(axis=0)
-        r4, phi = np.hypot(*d.T) ** 4, np.arctan2(d[:, 1], d[:, 0])
-        return np.mean(r4 * np.cos(4 * phi)) / np.mean(r4), 0.5 * (m * (u ** 2).sum(1)).sum()
+        return shape_moment(x[phase == 1]), 0.5 * (m * (u ** 2).sum(1)).sum()
 
     sets = ["sph.resolution=24", "time.t_end=0.1"]
     runs = {}

@@ -28,6 +28,15 @@ def _particle_laplace(snapshot: dict) -> tuple[float, float, float]:
     return dp, radius, float(speed.max())
 
 
+def shape_moment(positions: np.ndarray) -> float:
+    """⟨r⁴ cos 4φ⟩/⟨r⁴⟩ of a bubble's particle positions about their centroid: the n = 4 shape
+    mode of the square relaxing (−0.45 for the lattice square, 0 for a circle)."""
+    d = np.asarray(positions, dtype=np.float64)
+    d = d - d.mean(axis=0)
+    r4, phi = np.hypot(*d.T) ** 4, np.arctan2(d[:, 1], d[:, 0])
+    return float(np.mean(r4 * np.cos(4 * phi)) / np.mean(r4))
+
+
 def laplace_errors(snapshot: dict, sigma: float, viscosity: float, density: float) -> dict:
     if snapshot["kind"] == "particles":
         dp, radius, u_max = _particle_laplace(snapshot)

@@ -147,7 +147,7 @@ class SPHSolver:
         accelerations = make_accelerations(st, grid, F, setup, flags, real,
                                            viscous=viscous_stages == 0)
         leapfrog = make_leapfrog(st, periodic, lengths, self.continuity, s.shifting,
-                                 predictor=setup.viscous_stages == 0)
+                                 predictor=viscous_stages == 0)
         shifting = s.shifting
         displacement = make_shifting(st, grid, F, setup, s.shifting_coefficient,
                                      s.shifting_alpha_n, real) if shifting else None
@@ -257,17 +257,28 @@ class SPHSolver:
             density_loop(n)
             wall_loop(n)
 
-        self.viscous = None
         if viscous_stages:  # RKL2 viscous stages between the other forces and the leapfrog
-            self.viscous = ViscousStepping(st, grid, F, setup, flags, boundary_update,
-                                           viscous_stages, real)
+            viscous = ViscousStepping(st, grid, F, setup, flags, boundary_update, viscous_stages,
+                                      real)
+
+            @ti.kernel
+            def state_and_forces(n: ti.i32):
+                grid.build_cells(n)
+                density_loop(n)
+                wall_loop(n)
+                force_loop(n)
+
+            @ti.kernel
+            def kick_and_drift(n: ti.i32, dt: real, first: ti.i32, damping: real, tau: real):
+                viscous.mean_acceleration(n, tau)
+                integrate_loop(n, dt, first, damping)
 
             def split_advance(n, dt, first, damping):
-                """One step: fluid state, the other forces, s viscous stages, leapfrog."""
-                fluid_state(n)
-                pass_forces(n)
-                self.viscous.advance(n, dt, first)
-                pass_integrate(n, dt, first, damping)
+                """One step: state and other forces, s viscous stages, leapfrog (s + 2
+                launches)."""
+                state_and_forces(n)
+                viscous.stages(n, dt, first)
+                kick_and_drift(n, dt, first, damping, viscous.kick_length(dt, first))
 
         @ti.kernel
         def pass_density(n: ti.i32):
@@ -290,11 +301,15 @@ class SPHSolver:
                         "density": lambda n, dt, first: pass_density(n),
                         "walls": lambda n, dt, first: pass_walls(n),
                         "forces": lambda n, dt, first: pass_forces(n),
-                        **({"viscous_stages": lambda n, dt, first: self.viscous.advance(n, dt,
-                                                                                    first)}
-                           if self.viscous is not None else {}),
                         "integration": lambda n, dt, first: pass_integrate(n, dt, first, 1.0)}
-        self._advance = split_advance if self.viscous is not None else advance
+        self._advance = advance
+        if viscous_stages:
+            del self._passes["integration"]
+            self._passes.update(
+                viscous_stages=lambda n, dt, first: viscous.stages(n, dt, first),
+                integration=lambda n, dt, first: kick_and_drift(
+                    n, dt, first, 1.0, viscous.kick_length(dt, first)))
+            self._advance = split_advance
         self._fluid_state = fluid_state
         self.reset()
 

@@ -17,7 +17,9 @@ then diffuse" step settles at v = τ f instead of −M⁻¹f and under-damps eve
 ν k² τ ≳ 1 (measured: the (1, 100) bubble's n = 4 shape mode relaxed 4 × too fast); a steady
 M v + f = 0 leaves every stage at Y_0. Walls and inlet particles re-extrapolate their ghost
 velocity from each stage, outlet particles keep theirs. Each stage is one launch: a wall sweep
-(if the scene has walls) and one neighbour sweep of the viscous term alone.
+(if the scene has walls; not in stage 1, whose ghosts the step has just set) and one neighbour
+sweep of the viscous term alone; the step around them is two launches (state and other forces;
+mean acceleration and leapfrog).
 """
 
 import taichi as ti
@@ -28,23 +30,16 @@ from .rkl2 import rkl2_coefficients
 
 
 class ViscousStepping:
-    """``advance(n, Δt, first)``: the RKL2 kick of one step over the first n particles.
+    """``stages(n, Δt, first)``: the RKL2 stages of one step's kick over the first n particles;
+    ``mean_acceleration(n, τ)`` (ti.func) turns them into the leapfrog's a.
     ``boundary_update(i)`` is the solver's wall / inlet extrapolation of particle i."""
 
     def __init__(self, state, grid, F, setup, flags, boundary_update, stages: int, real):
         self.coefficients = rkl2_coefficients(stages)
         coefficient = make_viscous_coefficient(state, setup, flags, real)
-        u, v_half, a, m, kind = state.u, state.v_half, state.a, state.m, state.kind
+        u, a, m, kind = state.u, state.a, state.m, state.kind
         # Y_0, M Y_0 + f, Y_{j−2} and M Y_{j−1} + f: per-step scratch, not carried by reorders
         y0, rate0, y_prev, rate = (ti.Vector.field(2, real, state.capacity) for _ in range(4))
-
-        @ti.kernel
-        def start(n: ti.i32, first: ti.i32):
-            """Y_0 = v^{n−1/2} (u^0 on the first step), held in u for the pair sweeps."""
-            for i in range(n):
-                if kind[i] == FLUID:
-                    y0[i] = u[i] if first else v_half[i]
-                    u[i] = y0[i]
 
         @ti.func
         def pair(i, j, xij, r, acc: ti.template()):
@@ -54,9 +49,11 @@ class ViscousStepping:
 
         @ti.kernel
         def stage(n: ti.i32, first: ti.i32, mu: real, nu: real, mu_t: real, gamma_t: real):
-            """Stage j: ghost velocities of Y_{j−1}, M Y_{j−1} + f, then Y_j (τ in μ̃, γ̃)."""
+            """Stage j: ghost velocities of Y_{j−1}, M Y_{j−1} + f, then Y_j (τ in μ̃, γ̃).
+            Stage 1 starts from Y_0 = u^n, which is v^{n−1/2} (the leapfrog runs without its
+            predictor) and whose ghost velocities the step has just extrapolated."""
             for i in range(n):
-                if kind[i] != FLUID and kind[i] != OUTLET:
+                if not first and kind[i] != FLUID and kind[i] != OUTLET:
                     boundary_update(i)
             for i in range(n):
                 if kind[i] == FLUID:
@@ -66,6 +63,7 @@ class ViscousStepping:
             for i in range(n):
                 if kind[i] == FLUID:
                     if first:
+                        y0[i] = u[i]
                         rate0[i] = rate[i]
                         y_prev[i] = u[i]
                         u[i] += mu_t * rate[i]
@@ -75,20 +73,23 @@ class ViscousStepping:
                         y_prev[i] = u[i]
                         u[i] = y
 
-        @ti.kernel
-        def finish(n: ti.i32, tau: real):
-            """a = (Y_s − Y_0)/τ, the kick's mean acceleration, for the leapfrog."""
+        @ti.func
+        def mean_acceleration(n, tau):
+            """a = (Y_s − Y_0)/τ, the kick's mean acceleration, for the leapfrog (inlined in
+            the solver's leapfrog launch)."""
             for i in range(n):
                 if kind[i] == FLUID:
                     a[i] = (u[i] - y0[i]) / tau
 
-        self._start, self._stage, self._finish = start, stage, finish
+        self._stage, self.mean_acceleration = stage, mean_acceleration
 
-    def advance(self, n: int, dt: float, first: int) -> None:
-        """The kick's stages; state.a (the other forces of x^n on entry) becomes its mean
-        acceleration."""
-        tau = 0.5 * dt if first else dt
-        self._start(n, first)
+    @staticmethod
+    def kick_length(dt: float, first: int) -> float:
+        """τ: the leapfrog's kick, Δt, or ½Δt on the first step."""
+        return 0.5 * dt if first else dt
+
+    def stages(self, n: int, dt: float, first: int) -> None:
+        """The kick's s stage launches (state.a: the other forces of x^n)."""
+        tau = self.kick_length(dt, first)
         for j, (mu, nu, mu_t, gamma_t) in enumerate(self.coefficients):
             self._stage(n, int(j == 0), mu, nu, mu_t * tau, gamma_t * tau)
-        self._finish(n, tau)
