@@ -62,9 +62,20 @@ def info() -> BackendInfo:
     return _info
 
 
+def synchronize() -> None:
+    """Wait for every launched kernel (GPU launches are asynchronous): timings read after it."""
+    ti.sync()
+
+
 def real():
     """The Taichi float type of the current precision."""
     return ti.f64 if info().precision == "f64" else ti.f32
+
+
+def transcendental_real():
+    """The float type of ti.log / ti.tanh / ** float arguments: ``real()``, except f32 for an f64
+    run on Vulkan, whose SPIR-V extended set (GLSL.std.450) has them for 16/32-bit floats only."""
+    return ti.f32 if info().arch == "vulkan" else real()
 
 
 def numpy_real():

@@ -231,7 +231,8 @@ class LBMSolver:
         return self.f[self._cur].to_numpy()[:, :NX, :NY].astype(np.float64)
 
     def step(self, n: int = 1) -> None:
-        """Advance n time steps (two per kernel launch); macroscopic fields are up to date after.
+        """Advance n time steps (two per kernel launch); macroscopic fields are up to date and every
+        launch has finished on return.
 
         While a velocity side ramps up, its factor is set before every launch (at the launch's
         first step)."""
@@ -242,6 +243,7 @@ class LBMSolver:
             n -= chunk
         if n > 0:
             self._advance(n)
+        backend.synchronize()
 
     def _advance(self, n: int) -> None:
         a, b = self.f[self._cur], self.f[1 - self._cur]

@@ -172,6 +172,7 @@ class BufferPool:
         m0, m1 = self.phase_masses or (0.0, 0.0)
         u_first, u_second = (ti.Vector(u) for u in self.inlet_velocity)
         rho_field, theta = st.rho, st.theta
+        real = wall_u.dtype
 
         @ti.kernel
         def transfer(n: ti.i32, slot: ti.i32, s0: ti.f64, s1: ti.f64, scale: ti.f64):
@@ -190,9 +191,9 @@ class BufferPool:
                             m[i] = ti.select(second, m1, m0)
                             rho_field[i] = m[i] * theta[i]
                         if second:
-                            wall_u[i] = scale * u_second
+                            wall_u[i] = ti.cast(scale * u_second, real)
                         else:
-                            wall_u[i] = scale * u_first
+                            wall_u[i] = ti.cast(scale * u_first, real)
                 if k == INLET:
                     if xi >= 0.0:
                         j = ti.atomic_add(count[None], 1)

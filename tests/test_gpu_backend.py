@@ -1,0 +1,67 @@
+"""The GPU backend gives the CPU's numbers: the same short runs (a two-phase LBM pipe with its slug
+analysis, a multiphase SPH bubble with RKL2 viscous stages, an SPH inlet/outlet pipe with its
+particle pool) on ``backend.arch: gpu`` (CUDA, else Vulkan: Mesa's software driver where the
+machine has no GPU) and on the CPU, in f64. Skipped where Taichi finds no GPU backend. Measured on
+Mesa's Vulkan (2026-12-21): metrics within 7e-10 of the CPU's (LBM; its wetting ghost's log and
+tanh run in f32 there) and 1e-12 (SPH). Before the fixes this test comes with, the inlet/outlet
+pipe stopped at step 2 on Vulkan (an f64 atomic max overwrote the pool's overflow counter)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from taichi_flow.config.loading import load_case
+from taichi_flow.simulation import run
+
+CASES = Path(__file__).resolve().parents[1] / "cases"
+_PROBE = "from taichi_flow import backend; print(backend.init(arch='gpu').arch)"
+
+
+def _gpu_arch() -> str | None:
+    """The GPU backend Taichi finds, probed in a subprocess (a broken driver can abort it)."""
+    try:
+        result = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True,
+                                timeout=120)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    lines = result.stdout.split()
+    return lines[-1] if result.returncode == 0 and lines else None
+
+
+GPU_ARCH = _gpu_arch()
+pytestmark = pytest.mark.skipif(GPU_ARCH is None, reason="Taichi found no GPU backend (CUDA or "
+                                "Vulkan; apt-get install mesa-vulkan-drivers gives a software one)")
+
+
+def _metrics_on(arch: str, case_file: str, overrides: list[str], out: Path) -> dict:
+    case = load_case(CASES / case_file, [f"backend.arch={arch}", "backend.precision=f64",
+                                         "output.frames=false", "output.vtk=false", *overrides])
+    summary = run(case, out / arch, overwrite=True, progress=False).summary
+    assert summary["status"] == "completed"
+    return summary
+
+
+@pytest.mark.parametrize("case_file, overrides", [
+    ("slug-periodic-re50-quick-lbm.yaml", ["lbm.resolution=16", "time.t_end=0.1",
+                                           "output.interval=0.05"]),
+    ("static-bubble-1-100-sph.yaml", ["sph.resolution=16", "time.t_end=0.02"]),
+    ("slug-inlet-outlet-re125-sph.yaml", ["sph.resolution=8", "time.t_end=0.01"]),
+], ids=["lbm-two-phase-pipe", "sph-bubble-rkl2", "sph-inlet-outlet-pipe"])
+def test_gpu_backend_reproduces_the_cpu_run(case_file, overrides, tmp_path):
+    gpu = _metrics_on("gpu", case_file, overrides, tmp_path)
+    cpu = _metrics_on("cpu", case_file, overrides, tmp_path)
+    assert gpu["arch"] == GPU_ARCH and cpu["arch"] in ("x64", "arm64")
+    assert gpu["steps"] == cpu["steps"] > 0
+    compared = 0
+    for name, value in cpu["metrics"].items():
+        if isinstance(value, float) and not name.endswith("_per_s") and name != "mlups":
+            # a lattice pair exactly κh apart (W = 0 there) counts as a neighbour on one backend
+            # and not on the other: 46.3156 against 46.3125 in the inlet/outlet pipe
+            tolerance = {"mean_neighbours": 0.01}.get(name, 1e-12)
+            assert gpu["metrics"][name] == pytest.approx(value, rel=1e-6, abs=tolerance), name
+            compared += 1
+    assert compared >= 5
+    for name in ("kinetic_energy", "max_speed"):
+        assert gpu["diagnostics"][name] == pytest.approx(cpu["diagnostics"][name], rel=1e-6)
