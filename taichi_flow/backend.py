@@ -78,6 +78,12 @@ def transcendental_real():
     return ti.f32 if info().arch == "vulkan" else real()
 
 
+def atomic_max_real():
+    """The float type of a field that kernels ``ti.atomic_max`` into: ``real()``, except f32 on
+    Vulkan, where Taichi 1.7.4's f64 atomic max overwrites the next field in memory."""
+    return ti.f32 if info().arch == "vulkan" else real()
+
+
 def numpy_real():
     import numpy as np
 

@@ -156,9 +156,9 @@ class SPHSolver:
         kind, theta, vol, rho, p, m, a, nb, L = st.kind, st.theta, st.vol, st.rho, st.p, st.m, \
             st.a, st.neighbours, st.L
         drho = st.drho if self.continuity else None
-        # largest |a|² of a fluid particle over the run (the force limit, eq. 2.6.5); f32, a
-        # diagnostic: an f64 atomic max overwrites the next field on Taichi 1.7.4's Vulkan backend
-        self._max_acc2 = max_acc2 = ti.field(ti.f32, shape=())
+        # largest |a|² of a fluid particle over the run (the force limit, eq. 2.6.5)
+        acc2_real = backend.atomic_max_real()
+        self._max_acc2 = max_acc2 = ti.field(acc2_real, shape=())
 
         mass_fluid = setup.mass
 
@@ -226,7 +226,7 @@ class SPHSolver:
                 if kind[i] == FLUID:
                     acc, rate, count = accelerations(i)
                     a[i] = acc + acceleration()
-                    ti.atomic_max(max_acc2[None], ti.cast(a[i].norm_sqr(), ti.f32))
+                    ti.atomic_max(max_acc2[None], ti.cast(a[i].norm_sqr(), acc2_real))
                     if ti.static(not summation):
                         drho[i] = rate
                     nb[i] = count
