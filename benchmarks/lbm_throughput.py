@@ -1,4 +1,5 @@
-"""D2Q9 LBM throughput on Taichi's CPU backend: copy bandwidth, minimal kernels, production solver.
+"""D2Q9 LBM throughput (Taichi's CPU backend, or ``--arch gpu``): copy bandwidth, minimal kernels,
+production solver.
 
 One process per precision pass, one ``backend.init`` per pass; every variant at a given size is
 timed interleaved with the others (repeat r of all variants, then repeat r + 1) and the median is
@@ -6,6 +7,7 @@ quoted, because memory-bound timings here vary a lot from process to process.
 
     python benchmarks/lbm_throughput.py --sizes 1024 4096 --precisions f32 f64 --threads 2
     python benchmarks/lbm_throughput.py --quick
+    python benchmarks/lbm_throughput.py --arch gpu --sizes 1024 4096 --out FILE
 
 Prints the tables and writes them as markdown to ``benchmarks/results/lbm_throughput.md``.
 """
@@ -354,16 +356,20 @@ class SizeResult:
     copies: list
     lbm: list
     best_bw: float
+    arch: str
     skipped: str = ""
 
 
-def regime(n: int) -> str:
+def regime(n: int, arch: str) -> str:
+    """Where the working set lives: this CPU's cache holds 1024²; on a GPU, its memory."""
+    if arch not in ("x64", "arm64"):
+        return f"{arch} memory"
     return "in cache" if n <= 1024 else "DRAM"
 
 
 def run_pass(precision: str, sizes: list[int], threads: int, repeats: int,
-             with_production: bool) -> tuple[list[SizeResult], dict]:
-    backend.init(arch="cpu", precision=precision, threads=threads)
+             with_production: bool, arch: str = "cpu") -> tuple[list[SizeResult], dict]:
+    actual = backend.init(arch=arch, precision=precision, threads=threads).arch
     real = backend.real()
     nbytes = 4 if precision == "f32" else 8
     meta = {"launch_us": launch_overhead_us(), "check": check_kernels(precision)}
@@ -433,7 +439,7 @@ def run_pass(precision: str, sizes: list[int], threads: int, repeats: int,
             if hasattr(v, "solver"):
                 v.note = _diag_note(v.solver.diagnostics())
         best = max(v.rate(v.t_med) for v in copies)
-        results.append(SizeResult(precision, n, copies, lbm, best, skipped))
+        results.append(SizeResult(precision, n, copies, lbm, best, actual, skipped))
         print_size(results[-1], nbytes)
         print(f"[{precision}] N = {n}: {time.perf_counter() - t_size:.0f} s")
         tree.destroy()
@@ -458,7 +464,7 @@ def spread(v: Variant, scale: float) -> str:
 
 def copy_rows(r: SizeResult) -> list[list[str]]:
     mib = 2 * r.copies[0].unit_work / 2 / 2**20
-    return [[r.precision, str(r.n), f"{mib:.0f}", regime(r.n), v.name,
+    return [[r.precision, str(r.n), f"{mib:.0f}", regime(r.n, r.arch), v.name,
              f"{v.rate(v.t_med) / 1e9:.1f}", spread(v, 1e9),
              f"{v.t_med * 1e3:.2f}"] for v in r.copies]
 
@@ -468,7 +474,7 @@ def lbm_rows(r: SizeResult, nbytes: int) -> list[list[str]]:
     rows = []
     for v in r.lbm:
         mlups = v.rate(v.t_med) / 1e6
-        rows.append([r.precision, str(r.n), regime(r.n), v.name, f"{mlups:.0f}",
+        rows.append([r.precision, str(r.n), regime(r.n, r.arch), v.name, f"{mlups:.0f}",
                      spread(v, 1e6), f"{v.t_med * 1e3:.2f}", f"{roof:.0f}",
                      f"{mlups / roof:.2f}", str(v.units)])
     return rows
@@ -512,7 +518,7 @@ def md_table(head: list[str], rows: list[list[str]]) -> str:
 
 
 def print_size(r: SizeResult, nbytes: int) -> None:
-    print(f"\n[{r.precision}] N = {r.n} ({regime(r.n)})")
+    print(f"\n[{r.precision}] N = {r.n} ({regime(r.n, r.arch)})")
     print(text_table(COPY_HEAD, copy_rows(r)))
     print(text_table(LBM_HEAD, lbm_rows(r, nbytes)))
     rr = ratio_rows(r, nbytes)
@@ -530,7 +536,8 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
-def write_markdown(results: list[SizeResult], metas: dict, args, cmd: str) -> str:
+def write_markdown(results: list[SizeResult], metas: dict, args, cmd: str,
+                   out: Path = RESULTS) -> str:
     copy, lbm, ratio = [], [], []
     for r in results:
         nbytes = 4 if r.precision == "f32" else 8
@@ -539,7 +546,7 @@ def write_markdown(results: list[SizeResult], metas: dict, args, cmd: str) -> st
         ratio += ratio_rows(r, nbytes)
     info = backend.describe()
     parts = [
-        "# D2Q9 LBM throughput (Taichi CPU backend)",
+        f"# D2Q9 LBM throughput (Taichi {results[0].arch} backend)",
         "",
         f"- date: {datetime.datetime.now().isoformat(timespec='seconds')}",
         f"- CPU: {cpu_model()}, {info['cores']} logical cores; Taichi threads: {args.threads}",
@@ -565,9 +572,9 @@ def write_markdown(results: list[SizeResult], metas: dict, args, cmd: str) -> st
     if ratio:
         parts += ["## Production cavity solver vs minimal periodic kernel", "",
                   md_table(RATIO_HEAD, ratio), ""]
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    out.parent.mkdir(parents=True, exist_ok=True)
     text = "\n".join(parts)
-    RESULTS.write_text(text)
+    out.write_text(text)
     return text
 
 
@@ -579,6 +586,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--quick", action="store_true", help="256² and 1024², one repeat (smoke test)")
     p.add_argument("--no-production", action="store_true", help="skip the production solver")
+    p.add_argument("--arch", choices=("cpu", "gpu"), default="cpu")
+    p.add_argument("--out", type=Path, default=RESULTS)
     args = p.parse_args(argv)
     if args.quick:
         args.sizes, args.repeats = [256, 1024], 1
@@ -589,19 +598,19 @@ def main(argv: list[str] | None = None) -> int:
     results, metas = [], {}
     for prec in args.precisions:
         res, meta = run_pass(prec, args.sizes, args.threads, args.repeats,
-                             not args.no_production)
+                             not args.no_production, args.arch)
         skipped = {r.skipped for r in res if r.skipped}
         meta["skipped"] = "; ".join(sorted(skipped))
         results += res
         metas[prec] = meta
-    write_markdown(results, metas, args, cmd)
+    write_markdown(results, metas, args, cmd, args.out)
     print("\nSummary")
     for r in results:
         nbytes = 4 if r.precision == "f32" else 8
         for row in ratio_rows(r, nbytes):
             print(f"  {row[0]} N={row[1]} {row[2]}: production/minimal = {row[3]}, "
                   f"production roofline fraction = {row[5]}")
-    print(f"wrote {RESULTS.relative_to(ROOT)}")
+    print(f"wrote {args.out}")
     return 0
 
 

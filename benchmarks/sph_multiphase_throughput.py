@@ -10,7 +10,8 @@ boundary sampling included; the rate counts all particles). Median of
 ``--repeats`` timings of whole fused steps after compilation, particle-steps/s and the mean
 neighbour count. Writes benchmarks/results/sph-multiphase-throughput.md.
 
-    python benchmarks/sph_multiphase_throughput.py [--resolution 316] [--repeats 3]
+    python benchmarks/sph_multiphase_throughput.py [--resolution 316] [--repeats 3] [--arch cpu|gpu]
+                                                   [--out FILE]
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import sys
 import time
 from pathlib import Path
 
@@ -56,10 +58,12 @@ def main() -> None:
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--seconds", type=float, default=4.0)
     p.add_argument("--precisions", nargs="+", default=["f64", "f32"])
+    p.add_argument("--arch", choices=("cpu", "gpu"), default="cpu")
+    p.add_argument("--out", type=Path, default=RESULTS / "sph-multiphase-throughput.md")
     args = p.parse_args()
     rows = []
     for precision in args.precisions:
-        backend.init(arch="cpu", precision=precision)
+        arch = backend.init(arch=args.arch, precision=precision).arch
         across = round(args.resolution / 10**0.5)  # a 10:1 channel of as many particles
         channel = [(CHANNEL, label, [f"sph.resolution={across}", *sets])
                    for label, sets in CHANNEL_VARIANTS]
@@ -76,8 +80,8 @@ def main() -> None:
     lines = ["# Multiphase SPH throughput by feature (static bubble, periodic, no walls; then "
              "the inlet/outlet channel)\n",
              f"- {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, {os.cpu_count()} "
-             f"cores, CPU backend; `python benchmarks/sph_multiphase_throughput.py --resolution "
-             f"{args.resolution} --repeats {args.repeats}`; median of the repeats, whole fused "
+             f"cores, Taichi arch {arch}; `python benchmarks/sph_multiphase_throughput.py "
+             f"{' '.join(sys.argv[1:])}`; median of the repeats, whole fused "
              "steps after compilation.", "",
              "| precision | variant | particles | M particle-steps/s | relative to one phase "
              "| mean neighbours | steps per timing |", "|---|---|---|---|---|---|---|"]
@@ -86,9 +90,9 @@ def main() -> None:
         base.setdefault(precision, rate)
         lines.append(f"| {precision} | {label} | {n} | {rate / 1e6:.3f} | "
                      f"{rate / base[precision]:.2f} | {neighbours:.1f} | {steps} |")
-    RESULTS.mkdir(exist_ok=True)
-    (RESULTS / "sph-multiphase-throughput.md").write_text("\n".join(lines) + "\n")
-    print(f"wrote {RESULTS / 'sph-multiphase-throughput.md'}")
+    args.out.parent.mkdir(exist_ok=True)
+    args.out.write_text("\n".join(lines) + "\n")
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

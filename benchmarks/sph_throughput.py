@@ -84,11 +84,12 @@ def main() -> None:
     p.add_argument("--seconds", type=float, default=3.0, help="per timing")
     p.add_argument("--precisions", nargs="+", default=["f32", "f64"])
     p.add_argument("--threads", type=int, default=None)
+    p.add_argument("--arch", choices=("cpu", "gpu"), default="cpu")
     p.add_argument("--out", default=str(RESULTS / "sph_throughput.md"))
     args = p.parse_args()
     rows = []
     for precision in args.precisions:
-        cpu = backend.init(arch="cpu", precision=precision, threads=args.threads)
+        cpu = backend.init(arch=args.arch, precision=precision, threads=args.threads)
         for size in args.sizes:
             r = cavity_resolution(size)
             case = load_case(ROOT / "cases" / "cavity-re1000-sph.yaml",
@@ -109,7 +110,8 @@ def main() -> None:
     lines = [
         "# SPH throughput (particle-steps per second)", "",
         f"- date {time.strftime('%Y-%m-%d %H:%M')}, {platform.machine()}, {platform.processor()}"
-        f" {os.cpu_count()} cores, {threads} threads, command `python benchmarks/sph_throughput.py"
+        f" {os.cpu_count()} cores, {threads} threads, Taichi arch {rows[0]['arch']}, command "
+        f"`python benchmarks/sph_throughput.py"
         f" {' '.join(os.sys.argv[1:])}`",
         f"- median of {args.repeats} timings of ≈{args.seconds} s of fused steps (one launch per "
         "step); pass shares from a separate run with one synchronised launch per pass",
