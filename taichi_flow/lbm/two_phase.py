@@ -340,7 +340,7 @@ class ColourGradientSolver:
         self.mach_prescribed = setup.mach
         self.time, self.steps = 0.0, 0
         real = backend.real()
-        special = backend.transcendental_real()  # of the wetting ghost's artanh and tanh
+        transcendental = backend.transcendental_real()  # the wetting ghost's artanh, tanh
         self.np_real = backend.numpy_real()
         nx, ny = self.nx, self.ny
         NX, NY = nx + 2, ny + 2
@@ -521,7 +521,7 @@ class ColourGradientSolver:
             """artanh ψ, ψ kept within ±(1 − 1e-4): the colour field's tanh profile made linear
             in the distance to the interface."""
             v = ti.min(ti.max(psi, -1.0 + 1e-4), 1.0 - 1e-4)
-            return 0.5 * ti.cast(ti.log(ti.cast((1.0 + v) / (1.0 - v), special)), real)
+            return 0.5 * ti.cast(ti.log(ti.cast((1.0 + v) / (1.0 - v), transcendental)), real)
 
         @ti.func
         def geometric_ghost(x, y, d):
@@ -541,8 +541,8 @@ class ColourGradientSolver:
             # linear across a flat tanh interface, so that both differences are exact there
             # (on ψ itself the wider tangential difference under-reads the slope: 61.6° for 60°)
             # tanh(artanh ψ_1 + δ) by the addition formula: ψ_1 itself where δ = 0 (θ = 90°)
-            t = ti.cast(ti.tanh(ti.cast(0.5 * wall_cot[x, y] * ti.abs(plus - minus), special)),
-                        real)
+            delta = ti.cast(0.5 * wall_cot[x, y] * ti.abs(plus - minus), transcendental)
+            t = ti.cast(ti.tanh(delta), real)
             t = ti.min(ti.max(t, -1.0 + 1e-6), 1.0 - 1e-6)
             return (centre + t) / (1.0 + centre * t)
 
