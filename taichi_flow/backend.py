@@ -50,7 +50,15 @@ def init(arch: str = "auto", precision: str = "f64", threads: int | None = None,
     actual = ti.lang.impl.current_cfg().arch.name
     _info = BackendInfo(arch=actual, requested=arch, precision=precision, threads=threads)
     if arch == "gpu" and not _info.on_gpu:
-        raise RuntimeError("arch 'gpu' requested but Taichi found no GPU backend; use --arch cpu")
+        raise ValueError("backend.arch = 'gpu' but Taichi found no GPU backend (CUDA or Vulkan); "
+                         "use backend.arch=cpu or auto")
+    if actual == "vulkan" and precision == "f64":
+        raise ValueError(
+            "backend.precision = 'f64' is not supported on Vulkan: Taichi 1.7.4 packs its "
+            "fields without alignment there, so an f64 field after an odd number of 4-byte "
+            "elements overwrites the last element of the field before it (taichi-dev/taichi "
+            "#8803); use backend.precision=f32 (allowed: f32 on Vulkan, f32 or f64 on the CPU "
+            "and CUDA)")
     if arch == "auto" and not quiet:
         print(f"taichi_flow: running on {actual}", flush=True)
     return _info
@@ -67,21 +75,21 @@ def synchronize() -> None:
     ti.sync()
 
 
+def f64_field(shape):
+    """An f64 field (accumulators that keep f64 in f32 runs) in an SNode tree of its own, so that it
+    is 8-byte aligned on every backend: Vulkan packs the root tree's fields without alignment
+    (taichi-dev/taichi #8803), and a root f64 field after an odd number of 4-byte elements
+    overwrites the last element of the field before it."""
+    shape = (shape,) if isinstance(shape, int) else tuple(shape)
+    field, builder = ti.field(ti.f64), ti.FieldsBuilder()
+    builder.dense(ti.axes(*range(len(shape))), shape).place(field)
+    builder.finalize()
+    return field
+
+
 def real():
     """The Taichi float type of the current precision."""
     return ti.f64 if info().precision == "f64" else ti.f32
-
-
-def transcendental_real():
-    """The float type of ti.log / ti.tanh / ** float arguments: ``real()``, except f32 for an f64
-    run on Vulkan, whose SPIR-V extended set (GLSL.std.450) has them for 16/32-bit floats only."""
-    return ti.f32 if info().arch == "vulkan" else real()
-
-
-def atomic_max_real():
-    """The float type of a field that kernels ``ti.atomic_max`` into: ``real()``, except f32 on
-    Vulkan, where Taichi 1.7.4's f64 atomic max overwrites the next field in memory."""
-    return ti.f32 if info().arch == "vulkan" else real()
 
 
 def numpy_real():

@@ -340,7 +340,6 @@ class ColourGradientSolver:
         self.mach_prescribed = setup.mach
         self.time, self.steps = 0.0, 0
         real = backend.real()
-        transcendental = backend.transcendental_real()  # the wetting ghost's artanh, tanh
         self.np_real = backend.numpy_real()
         nx, ny = self.nx, self.ny
         NX, NY = nx + 2, ny + 2
@@ -456,7 +455,7 @@ class ColourGradientSolver:
         if open_sides:
             self.open_data = ti.Vector.field(self._open_width, real, shape=(NXP, NYP))
             # mass carried across each open side since the start: [in, out] (lattice units)
-            self.open_flux = ti.field(ti.f64, shape=(len(open_sides), 2))
+            self.open_flux = backend.f64_field((len(open_sides), 2))
         open_flux = self.open_flux if open_sides else None
         crossing = [side_crossing(side) for side in open_sides]
         open_data = self.open_data if open_sides else None
@@ -521,7 +520,7 @@ class ColourGradientSolver:
             """artanh ψ, ψ kept within ±(1 − 1e-4): the colour field's tanh profile made linear
             in the distance to the interface."""
             v = ti.min(ti.max(psi, -1.0 + 1e-4), 1.0 - 1e-4)
-            return 0.5 * ti.cast(ti.log(ti.cast((1.0 + v) / (1.0 - v), transcendental)), real)
+            return 0.5 * ti.log((1.0 + v) / (1.0 - v))
 
         @ti.func
         def geometric_ghost(x, y, d):
@@ -541,8 +540,7 @@ class ColourGradientSolver:
             # linear across a flat tanh interface, so that both differences are exact there
             # (on ψ itself the wider tangential difference under-reads the slope: 61.6° for 60°)
             # tanh(artanh ψ_1 + δ) by the addition formula: ψ_1 itself where δ = 0 (θ = 90°)
-            delta = ti.cast(0.5 * wall_cot[x, y] * ti.abs(plus - minus), transcendental)
-            t = ti.cast(ti.tanh(delta), real)
+            t = ti.tanh(0.5 * wall_cot[x, y] * ti.abs(plus - minus))
             t = ti.min(ti.max(t, -1.0 + 1e-6), 1.0 - 1e-6)
             return (centre + t) / (1.0 + centre * t)
 

@@ -34,6 +34,7 @@ the outlet is summed in float64, and every step samples the boundary check (the 
 import numpy as np
 import taichi as ti
 
+from .. import backend
 from ..geometry import FLUID, INLET, OUTLET
 
 
@@ -120,14 +121,14 @@ class BufferPool:
         self.next_id = ti.field(ti.i32, ())
         self.overflow = ti.field(ti.i32, ())  # spawns refused because the pool was full
         # fluid mass: [in at the inlet, back out through the inlet, out at the outlet, back in]
-        self.flux = ti.field(ti.f64, 4)
+        self.flux = backend.f64_field(4)
         self._dead = ti.field(ti.i32, capacity)
         self._holes = ti.field(ti.i32, capacity)
         self._movers = ti.field(ti.i32, capacity)
         self._tally = ti.field(ti.i32, 3)  # dead, holes, movers
         # per step (ring of SAMPLES rows): Σu_x, count of each phase within κh of the inlet,
         # Σp, count of the fluid within κh of the outlet
-        self.samples = ti.field(ti.f64, (self.SAMPLES, 6))
+        self.samples = backend.f64_field((self.SAMPLES, 6))
         self._transfer = self._make_transfer(capacity, length, width, -0.5 * dp, support)
 
     def reset(self, n: int) -> None:

@@ -3,8 +3,6 @@
 import numpy as np
 import taichi as ti
 
-from .. import backend
-
 
 def make_eos(B: float, rho0: float, gamma: float, p0: float, clamp: bool = False):
     """p(ρ) = B[(ρ/ρ0)^γ − 1] + p0 and its inverse, with B = c²ρ0/γ (eq. 4.2.1).
@@ -15,26 +13,17 @@ def make_eos(B: float, rho0: float, gamma: float, p0: float, clamp: bool = False
     integer = float(gamma).is_integer()
     exponent = int(gamma) if integer else float(gamma)
     inv_rho0, inv_B, inv_gamma = 1.0 / rho0, 1.0 / B, 1.0 / gamma
-    real, power_real = backend.real(), backend.transcendental_real()
 
     @ti.func
     def pressure(rho):
-        ratio = rho * inv_rho0
-        if ti.static(not integer):
-            ratio = ti.cast(ti.cast(ratio, power_real) ** ti.cast(exponent, power_real), real)
-        else:
-            ratio = ratio ** exponent
-        p = B * (ratio - 1.0) + p0
+        p = B * ((rho * inv_rho0) ** exponent - 1.0) + p0
         if ti.static(clamp):
             p = ti.max(p, 0.0)
         return p
 
     @ti.func
     def density(p):
-        ratio = ti.max((p - p0) * inv_B + 1.0, 1e-6)
-        if ti.static(gamma != 1.0):
-            ratio = ti.cast(ti.cast(ratio, power_real) ** ti.cast(inv_gamma, power_real), real)
-        return rho0 * ratio
+        return rho0 * ti.max((p - p0) * inv_B + 1.0, 1e-6) ** inv_gamma
 
     return pressure, density
 

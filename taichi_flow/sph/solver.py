@@ -157,8 +157,7 @@ class SPHSolver:
             st.a, st.neighbours, st.L
         drho = st.drho if self.continuity else None
         # largest |a|² of a fluid particle over the run (the force limit, eq. 2.6.5)
-        acc2_real = backend.atomic_max_real()
-        self._max_acc2 = max_acc2 = ti.field(acc2_real, shape=())
+        self._max_acc2 = max_acc2 = ti.field(real, shape=())
 
         mass_fluid = setup.mass
 
@@ -226,7 +225,7 @@ class SPHSolver:
                 if kind[i] == FLUID:
                     acc, rate, count = accelerations(i)
                     a[i] = acc + acceleration()
-                    ti.atomic_max(max_acc2[None], ti.cast(a[i].norm_sqr(), acc2_real))
+                    ti.atomic_max(max_acc2[None], a[i].norm_sqr())
                     if ti.static(not summation):
                         drho[i] = rate
                     nb[i] = count
