@@ -56,7 +56,7 @@ def init(arch: str = "auto", precision: str = "f64", threads: int | None = None,
         raise ValueError(
             "backend.precision = 'f64' is not supported on Vulkan: Taichi 1.7.4 packs its "
             "fields without alignment there, so an f64 field after an odd number of 4-byte "
-            "elements overwrites the last element of the field before it (taichi-dev/taichi "
+            "elements overwrites the last element of a neighbouring field (taichi-dev/taichi "
             "#8803); use backend.precision=f32 (allowed: f32 on Vulkan, f32 or f64 on the CPU "
             "and CUDA)")
     if arch == "auto" and not quiet:
@@ -79,7 +79,7 @@ def f64_field(shape):
     """An f64 field (accumulators that keep f64 in f32 runs) in an SNode tree of its own, so that it
     is 8-byte aligned on every backend: Vulkan packs the root tree's fields without alignment
     (taichi-dev/taichi #8803), and a root f64 field after an odd number of 4-byte elements
-    overwrites the last element of the field before it."""
+    overwrites the last element of a neighbouring field."""
     shape = (shape,) if isinstance(shape, int) else tuple(shape)
     field, builder = ti.field(ti.f64), ti.FieldsBuilder()
     builder.dense(ti.axes(*range(len(shape))), shape).place(field)
