@@ -4,19 +4,20 @@
 # runs too long for the CPU (issue 5: (1, 100) bubble at 200², capillary rise at 168 across).
 #
 # The device has Python 3.12 with numpy, matplotlib, imageio, pyyaml and pytest but no taichi,
-# pydantic, meshio or pyevtk, and cannot reach PyPI: the wheels travel in .whl (≈ 59 MB; the
-# whole tree may be 64 MiB, so renders/ (22 MB of tracked movies and frames) must be out of the
-# working tree for that call — `git checkout renders` brings it back).
+# pydantic, meshio or pyevtk, and cannot reach PyPI: the wheels travel in .whl (≈ 57 MB; the
+# whole tree may be 64 MiB, so renders/ (22 MB of tracked movies and frames) is moved out of the
+# checkout for that call and back after it).
 #
 #   here:    bash benchmarks/device_checks.sh prepare     # wheels into .whl/, renders/ aside
 #   device:  run(command="bash benchmarks/device_checks.sh run", carry=[".whl"], timeout_s=540)
 #            (≈ 8 min; then, if the budget allows, `... run capillary-rise` in a second call)
-#   here:    git checkout renders                          # after the call
+#   here:    bash benchmarks/device_checks.sh restore     # renders/ back
 #
 # Each check has its own time limit (the device gives one command 10 minutes); everything it
 # prints goes to $OUT/device.log, the result tables to $OUT/results.tar.gz.
 set -u
 cd "$(dirname "$0")/.."
+ASIDE="$(dirname "$PWD")/.$(basename "$PWD")-renders-aside"  # beside the checkout, not in it
 
 prepare() {
     grep -qx '/.whl/' .git/info/exclude || echo '/.whl/' >> .git/info/exclude
@@ -31,7 +32,16 @@ prepare() {
             --implementation cp $platforms -d .whl "$spec" || exit 1
     done
     du -sh .whl
-    rm -rf renders  # tracked: `git checkout renders` restores it after the device call
+    if [ -d renders ]; then
+        [ -e "$ASIDE" ] && { echo "$ASIDE exists: run restore first" >&2; exit 1; }
+        mv renders "$ASIDE" && echo "renders/ moved to $ASIDE (restore brings it back)"
+    fi
+}
+
+restore() {
+    [ -d "$ASIDE" ] || { echo "nothing to restore at $ASIDE" >&2; exit 1; }
+    [ -e renders ] && { echo "renders/ exists here; $ASIDE left as it is" >&2; exit 1; }
+    mv "$ASIDE" renders && echo "renders/ restored"
 }
 
 check() {  # check NAME SECONDS COMMAND...: one check under its own limit, logged
@@ -71,6 +81,7 @@ run_checks() {  # run_checks [CHECK ...]: the named checks (default: all but cap
 
 case "${1:-}" in
     prepare) prepare ;;
+    restore) restore ;;
     run) shift; run_checks "$@" 2>&1 | tee "$OUT/device.log" ;;
-    *) echo "usage: $0 prepare|run" >&2; exit 2 ;;
+    *) echo "usage: $0 prepare|run [CHECK ...]|restore" >&2; exit 2 ;;
 esac

@@ -7,6 +7,8 @@ gstaichi can replace Taichi by changing this module alone.
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from dataclasses import dataclass
 
 import taichi as ti
@@ -96,6 +98,18 @@ def numpy_real():
     import numpy as np
 
     return np.float64 if info().precision == "f64" else np.float32
+
+
+def probe(code: str, timeout: float = 120.0) -> str | None:
+    """The last line ``code`` prints, run in a fresh Python (a missing or broken GPU driver can
+    abort the process instead of raising); None if it fails or prints nothing."""
+    try:
+        result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                timeout=timeout)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    lines = result.stdout.split()
+    return lines[-1] if result.returncode == 0 and lines else None
 
 
 def describe() -> dict:

@@ -4,12 +4,11 @@ particle pool) on ``backend.arch: gpu`` and on the CPU, in f64 on CUDA and in f3
 software driver where the machine has no GPU; f64 is refused there, taichi-dev/taichi #8803).
 Skipped where Taichi finds no GPU backend."""
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
+from taichi_flow import backend
 from taichi_flow.config.loading import load_case
 from taichi_flow.simulation import run
 
@@ -17,18 +16,7 @@ CASES = Path(__file__).resolve().parents[1] / "cases"
 _PROBE = "from taichi_flow import backend; print(backend.init(arch='gpu', precision='f32').arch)"
 
 
-def _gpu_arch() -> str | None:
-    """The GPU backend Taichi finds, probed in a subprocess (a broken driver can abort it)."""
-    try:
-        result = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True,
-                                timeout=120)
-    except (OSError, subprocess.TimeoutExpired):
-        return None
-    lines = result.stdout.split()
-    return lines[-1] if result.returncode == 0 and lines else None
-
-
-GPU_ARCH = _gpu_arch()
+GPU_ARCH = backend.probe(_PROBE)  # in a subprocess: a broken driver can abort it
 PRECISION = "f32" if GPU_ARCH == "vulkan" else "f64"
 # relative and absolute tolerance of a metric. Measured on Mesa's Vulkan in f32 (2026-12-21): at
 # most 3.5e-5 relative (the bubble's Laplace error) or 2.5e-7 absolute (the pipe's Δp/p0 of

@@ -11,14 +11,13 @@ Without a usable Vulkan driver ``ggui_available()`` is False and callers fall ba
 from __future__ import annotations
 
 import functools
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 from PIL import Image, ImageDraw, ImageFont
 
+from .. import backend
 from .frames import ColourScale, grid_bounds, grid_values, particle_values
 
 _WIDTH = 960  # px, as the matplotlib frames (8 in at 120 dpi)
@@ -38,12 +37,7 @@ _PROBE = ("import taichi as ti; ti.init(arch=ti.cpu, log_level='error'); "
 def ggui_available() -> bool:
     """True if GGUI can open an offscreen window here (probed once, in a subprocess, because a
     missing Vulkan driver can abort the process instead of raising)."""
-    try:
-        result = subprocess.run([sys.executable, "-c", _PROBE], capture_output=True, text=True,
-                                timeout=120)
-    except (OSError, subprocess.TimeoutExpired):
-        return False
-    return result.returncode == 0 and result.stdout.strip().endswith("ok")
+    return backend.probe(_PROBE) == "ok"
 
 
 def save_window(window, path: Path) -> Path:

@@ -300,16 +300,14 @@ class SPHSolver:
         self._passes = {"neighbour_build": lambda n, dt, first: grid.build(n),
                         "density": lambda n, dt, first: pass_density(n),
                         "walls": lambda n, dt, first: pass_walls(n),
-                        "forces": lambda n, dt, first: pass_forces(n),
-                        "integration": lambda n, dt, first: pass_integrate(n, dt, first, 1.0)}
-        self._advance = advance
+                        "forces": lambda n, dt, first: pass_forces(n)}
         if viscous_stages:
-            del self._passes["integration"]
-            self._passes.update(
-                viscous_stages=lambda n, dt, first: viscous.stages(n, dt, first),
-                integration=lambda n, dt, first: kick_and_drift(
-                    n, dt, first, 1.0, viscous.kick_length(dt, first)))
-            self._advance = split_advance
+            self._passes["viscous_stages"] = lambda n, dt, first: viscous.stages(n, dt, first)
+            self._passes["integration"] = lambda n, dt, first: kick_and_drift(
+                n, dt, first, 1.0, viscous.kick_length(dt, first))
+        else:
+            self._passes["integration"] = lambda n, dt, first: pass_integrate(n, dt, first, 1.0)
+        self._advance = split_advance if viscous_stages else advance
         self._fluid_state = fluid_state
         self.reset()
 
