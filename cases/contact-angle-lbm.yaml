@@ -28,6 +28,8 @@ lbm:
   resolution: 100
   tau: 1.0
   colour_gradient: {beta: 0.99}   # not scaled with resolution: 1.26° mean error at 100²
-                                  # against 1.75° with the static bubble's (60/N)^(5/8)
+                                  # against 1.75° with the static bubble's (60/N)^(5/8), both
+                                  # with the wall condition on ψ itself (contact-angle-lbm-
+                                  # scaled-beta.md); 0.94° on artanh ψ (contact-angle-lbm.md)
 output: {interval: 0.5, frame_quantity: phase, streamlines: false}
 analysis: {contact_angle: {wall: bottom}}
