@@ -19,11 +19,14 @@ boundaries:
   right: {type: periodic}
   bottom: {type: periodic}
   top: {type: periodic}
-time: {t_end: 3.0}
+# t_end 6 s, not the thesis' 3 s: the n = 4 mode of the 60² square decays at ≈ 0.65 1/s and is
+# still relaxing at 3 s (Laplace error 1.84 % there, 0.54–0.75 % from 5 s on; benchmarks/results/
+# static-bubble-sph-1-100-rkl2-vs-explicit.md). The LBM case runs 4 s (its μ_h R/σ = 2 s settles).
+time: {t_end: 6.0}
 reference: {velocity: 0.01, length: 0.33}   # static case: only sets the Mach check
 # ν_heavy = 20.3 m²/s puts the explicit viscous limit 0.125 h²/ν 51 × (60²) to 84 × (100²)
 # below the acoustic one (440 000 steps for 3 s at 60²): the viscous term takes RKL2 super time
-# steps instead (sph/viscous_stepping.py; 14 / 18 stages), 8 593 steps at 60².
+# steps instead (sph/viscous_stepping.py; 14 / 18 stages), ≈ 17 000 steps at 60².
 sph: {resolution: 60, h_over_dp: 2.0, background_pressure: 1.0, viscous_time_stepping: rkl2}
 output: {interval: 0.25, frame_quantity: phase, streamlines: false}
 analysis: {laplace: true}
