@@ -69,7 +69,7 @@ run_checks() {  # run_checks [CHECK ...]: the named checks (default: all but cap
     want sph-throughput && check sph-throughput 80 python3 benchmarks/sph_throughput.py \
         --arch gpu --sizes 1e5 1e6 --precisions f32 f64 --repeats 3 \
         --out benchmarks/results/sph_throughput-gpu.md
-    want bubble-1-100-200 && check bubble-1-100-200 150 python3 benchmarks/static_bubble.py \
+    want bubble-1-100-200 && check bubble-1-100-200 300 python3 benchmarks/static_bubble.py \
         --method sph --pairs 1-100 --resolutions 200 --set backend.arch=gpu --suffix=-1-100-200-gpu
     # a third resolution for the first-order convergence of the rise (84 across: 3140 s on one
     # CPU core; 168 across ≈ 10 × the work): a call of its own, `run capillary-rise`

@@ -21,7 +21,8 @@ boundaries:
   top: {type: periodic}
 # t_end 6 s, not the thesis' 3 s: the n = 4 mode of the 60² square decays at ≈ 0.65 1/s and is
 # still relaxing at 3 s (Laplace error 1.84 % there, 0.54–0.75 % from 5 s on; benchmarks/results/
-# static-bubble-sph-1-100-rkl2-vs-explicit.md). The LBM case runs 4 s (its μ_h R/σ = 2 s settles).
+# static-bubble-sph-1-100-rkl2-vs-explicit.md); this case: 0.84 / 0.08 % at 60² / 100²
+# (static-bubble-sph-1-100-rkl2-6s.md). The LBM case runs 4 s (its μ_h R/σ = 2 s settles).
 time: {t_end: 6.0}
 reference: {velocity: 0.01, length: 0.33}   # static case: only sets the Mach check
 # ν_heavy = 20.3 m²/s puts the explicit viscous limit 0.125 h²/ν 51 × (60²) to 84 × (100²)
