@@ -71,8 +71,8 @@ run_checks() {  # run_checks [CHECK ...]: the named checks (default: all but cap
         --out benchmarks/results/sph_throughput-gpu.md
     want bubble-1-100-200 && check bubble-1-100-200 300 python3 benchmarks/static_bubble.py \
         --method sph --pairs 1-100 --resolutions 200 --set backend.arch=gpu --suffix=-1-100-200-gpu
-    # a third resolution for the first-order convergence of the rise (84 across: 3140 s on one
-    # CPU core; 168 across ≈ 10 × the work): a call of its own, `run capillary-rise`
+    # a finer rise than the CPU's 60 / 84 / 108 across (108 was still rising at 60 s, 7109 s on
+    # one core; 168 across ≈ 10 × the work of 84): a call of its own, `run capillary-rise`
     want capillary-rise && check capillary-rise 540 python3 -m taichi_flow.cli run \
         cases/capillary-rise-sph.yaml --set sph.resolution=168 --set backend.arch=gpu \
         --set output.vtk=false --out runs/capillary-rise-sph-168 --overwrite
