@@ -115,3 +115,32 @@ def probe(code: str, timeout: float = 120.0) -> str | None:
 def describe() -> dict:
     """Facts for `taichi-flow info` (no ti.init needed)."""
     return {"taichi": ".".join(map(str, ti.__version__)), "cores": os.cpu_count()}
+
+
+def device_fields(root) -> dict:
+    """Every Taichi field reachable from ``root`` through attributes, lists, tuples and dicts of
+    taichi_flow objects, by dotted path (``state.x``, ``f.0.1``): the device state a checkpoint
+    saves. A field reached twice is listed once, under its first path."""
+    found, seen = {}, set()
+
+    def walk(obj, path):
+        if id(obj) in seen:
+            return
+        if isinstance(obj, ti.Field):
+            seen.add(id(obj))
+            found[path] = obj
+            return
+        if isinstance(obj, list | tuple):
+            items = enumerate(obj)
+        elif isinstance(obj, dict):
+            items = obj.items()
+        elif type(obj).__module__.startswith("taichi_flow.") and hasattr(obj, "__dict__"):
+            seen.add(id(obj))
+            items = vars(obj).items()
+        else:
+            return
+        for key, value in items:
+            walk(value, f"{path}.{key}" if path else str(key))
+
+    walk(root, "")
+    return found

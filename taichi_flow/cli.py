@@ -26,13 +26,22 @@ def _load(args):
 
 
 def _run(args) -> int:
+    if args.resume:  # the run directory's case.yaml, with --set applied
+        if args.case or args.out:
+            print("error: --resume RUN_DIR takes neither a case file nor --out: the run goes on "
+                  "in RUN_DIR with its case.yaml (change t_end etc. with --set)", file=sys.stderr)
+            return 2
+        args.case = str(Path(args.resume) / "case.yaml")
+    elif not args.case:
+        print("error: taichi-flow run needs a case file (or --resume RUN_DIR)", file=sys.stderr)
+        return 2
     case = _load(args)
     if case is None:
         return 2
     from .simulation import InstabilityError, RunDirectoryError, run
 
-    out = Path(args.out) if args.out else Path("runs") / (
-        f"{case.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    out = Path(args.resume or args.out or Path("runs") / (
+        f"{case.name}-{time.strftime('%Y%m%d-%H%M%S')}"))
     replay = None
     if args.replay:
         from .controls import read_log
@@ -44,8 +53,8 @@ def _run(args) -> int:
             return 2
     try:
         result = run(case, out, overwrite=args.overwrite, arch=args.arch,
-                     progress=not args.quiet, replay=replay)
-    except ValueError as err:
+                     progress=not args.quiet, replay=replay, resume=bool(args.resume))
+    except ValueError as err:  # checkpoint.CheckpointError included
         print(f"error: {err}", file=sys.stderr)
         return 2
     except RunDirectoryError as err:
@@ -128,8 +137,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=__version__)
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run a case file")
-    r.add_argument("case", help="YAML case file")
+    r.add_argument("case", nargs="?", help="YAML case file")
     r.add_argument("--out", help="output directory (default runs/<case>-<timestamp>)")
+    r.add_argument("--resume", metavar="RUN_DIR",
+                   help="continue the run in RUN_DIR from its checkpoint.npz (written with "
+                        "output.checkpoint_interval); --set may change time.t_end, backend.* "
+                        "and output.*")
     r.add_argument("--set", action="append", metavar="KEY.PATH=VALUE",
                    help="override a case key (repeatable), e.g. --set lbm.resolution=100")
     r.add_argument("--arch", choices=("auto", "cpu", "gpu"), help="override backend.arch")

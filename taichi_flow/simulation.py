@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import backend
+from . import backend, checkpoint
 from .analysis.bubbles import (
     capillary_rise_errors,
     contact_angle_from_droplet,
@@ -238,16 +238,17 @@ def hydrostatic_errors(case, snapshot: dict) -> dict:
 class _Progress:
     """tqdm bar on a terminal, plain lines (every ~10 %) otherwise."""
 
-    def __init__(self, total_steps: int, dt: float, label: str):
-        self.total, self.dt, self.label = total_steps, dt, label
+    def __init__(self, total_steps: int, dt: float, label: str, start: int = 0):
+        self.total, self.dt, self.label, self.first = total_steps, dt, label, start
         self.tty = sys.stderr.isatty()
         self.start = time.perf_counter()
-        self.next_line = 0.1
+        self.next_line = 0.1 * (math.floor(10 * start / total_steps) + 1) if total_steps else 0.1
         self.bar = None
         if self.tty:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total_steps, unit="step", desc=label, dynamic_ncols=True)
+            self.bar = tqdm(total=total_steps, initial=start, unit="step", desc=label,
+                            dynamic_ncols=True)
 
     def update(self, steps: int, extra: str = "") -> None:
         if self.bar is not None:
@@ -257,7 +258,7 @@ class _Progress:
         frac = steps / self.total
         if frac >= self.next_line or steps == self.total:
             elapsed = time.perf_counter() - self.start
-            rate = steps / elapsed if elapsed > 0 else 0.0
+            rate = (steps - self.first) / elapsed if elapsed > 0 else 0.0
             eta = (self.total - steps) / rate if rate > 0 else math.inf
             print(f"[{self.label}] {100 * frac:5.1f}%  t = {steps * self.dt:.4g} s  "
                   f"step {steps}/{self.total}  {rate:.0f} steps/s  ETA {eta:.0f} s {extra}",
@@ -305,25 +306,76 @@ def make_frame_writer(case, directory: Path, quantity: str | None = None):
                        limits=limits, title=case.name)
 
 
+RESUMABLE_KEYS = ("time.t_end", "backend", "output")  # what a resumed run may change
+
+
+def _differences(a, b, path: str = "") -> list[str]:
+    """Dotted keys where two plain (JSON-like) case mappings differ."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return [d for k in sorted(set(a) | set(b))
+                for d in _differences(a.get(k), b.get(k), f"{path}.{k}" if path else k)]
+    return [] if a == b else [path]
+
+
+def check_resumable(case, out: Path, saved: checkpoint.Checkpoint) -> None:
+    """A case may resume the run in ``out`` if only t_end (not below the checkpoint's time), the
+    backend and the outputs differ from the run's case.yaml; ValueError naming the keys if not."""
+    from .config.loading import load_case
+
+    stored = load_case(out / "case.yaml").model_dump(mode="json")
+    changed = [k for k in _differences(stored, case.model_dump(mode="json"))
+               if not any(k == r or k.startswith(r + ".") for r in RESUMABLE_KEYS)]
+    if changed:
+        raise ValueError(f"--resume {out}: the case differs from the run's case.yaml in "
+                         f"{', '.join(changed)}; a resumed run may change only "
+                         f"{', '.join(RESUMABLE_KEYS)}")
+    if case.time.t_end < saved.meta["time"]:
+        raise ValueError(f"--resume {out}: time.t_end = {case.time.t_end:g} s is before the "
+                         f"checkpoint's t = {saved.meta['time']:.6g} s")
+
+
+def _json_value(value):
+    """numpy scalars and arrays as plain JSON values (checkpoint metadata)."""
+    return value.tolist() if hasattr(value, "tolist") else float(value)
+
+
 def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
-        progress: bool = True, replay: list[tuple[int, str, float]] | None = None) -> RunResult:
+        progress: bool = True, replay: list[tuple[int, str, float]] | None = None,
+        resume: bool = False) -> RunResult:
     """Run ``case`` into directory ``out``; raises InstabilityError after saving what it has.
 
     ``replay``: (step, control, value) changes (a viewer's controls.csv, taichi_flow.controls)
     applied when the run reaches each step; the solver is then built with live controls and the
     series gets a ``control_<name>`` column per control.
+    ``resume``: continue the run in ``out`` from its checkpoint.npz (output.checkpoint_interval)
+    with ``case`` = its case.yaml, t_end, backend and outputs possibly changed
+    (:func:`check_resumable`); series, history, frames and VTK series go on where it stopped.
     """
     from .output.movie import write_movie
     from .output.series import SeriesWriter
     from .output.vtk import VtkSeries
 
-    out = prepare_directory(out, overwrite)
+    saved = None
+    if resume:
+        out = Path(out)
+        saved = checkpoint.read(out / checkpoint.FILENAME)
+        check_resumable(case, out, saved)
+        if replay:
+            raise ValueError("--replay cannot be combined with --resume: the checkpoint keeps "
+                             "the replay's remaining changes")
+        pending = [tuple(row) for row in saved.meta["pending"]]
+        live = saved.meta["live"]
+    else:
+        out = prepare_directory(out, overwrite)
+        pending = sorted(replay or [], key=lambda r: r[0])
+        live = bool(replay)
     (out / "case.yaml").write_text(case_to_yaml(case))
     info = backend.init(arch=arch or case.backend.arch, precision=case.backend.precision,
                         threads=case.backend.threads)
     wall_start = time.perf_counter()
-    solver = make_solver(case, live=bool(replay))
-    pending = sorted(replay or [], key=lambda r: r[0])
+    solver = make_solver(case, live=live)
+    if saved is not None:
+        checkpoint.restore(solver, saved)
     unknown = sorted({name for _, name, _ in pending} - set(solver.controls))
     if unknown:
         raise ValueError(f"replay names controls this case does not have: {', '.join(unknown)}"
@@ -336,6 +388,8 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     output_every = to_steps(case.output.interval)
     check_every = solver.check_interval
     steady_every = to_steps(case.steady.interval) if case.steady else None
+    checkpoint_every = to_steps(case.output.checkpoint_interval) \
+        if case.output.checkpoint_interval else None
 
     columns = SERIES_COLUMNS + (["front_x"] if case.analysis.dam_break else []) + \
         (["mass_fluid", "mass_second_fluid"] if case.second_fluid is not None else []) + \
@@ -351,13 +405,64 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     slugs = SlugMonitor(case, **case.analysis.slugs.model_dump()) if case.analysis.slugs \
         else None
     sample_every = to_steps(slugs.sample_interval) if slugs is not None else None
-    series = SeriesWriter(out / "series.csv", columns)
+    series = SeriesWriter(out / "series.csv", columns,
+                          resume_at_step=solver.steps if saved is not None else None)
     history, profiles = [], []
     average_from = case.time.t_end - case.analysis.average_last - 1e-9 * case.time.t_end
     vtk = VtkSeries(out / "vtk") if case.output.vtk else None
     frames = make_frame_writer(case, out / "frames") if case.output.frames else None
-    bar = _Progress(total, solver.dt, case.name) if progress else None
+    bar = _Progress(total, solver.dt, case.name, start=solver.steps) if progress else None
     status, diagnosis, steady_change, previous = "completed", None, math.inf, None
+    # throughput excludes each segment's first call, which includes kernel compilation
+    clock = {"compute_time_s": 0.0, "timed_steps": 0, "timed_s": 0.0, "first_call_s": None,
+             "wall_before_s": 0.0, "segments": []}
+    segment = {"from_step": solver.steps, "threads": info.threads, "arch": info.arch}
+    segment_first_call = None
+
+    if saved is not None:
+        meta, arrays = saved.meta, saved.arrays
+        history = meta["history"]
+        steady_change = meta["steady_change"]
+        clock.update(meta["clock"])
+        if meta["profiles"]:
+            profiles = [{k: arrays[f"profile_{k}"][i] for k in meta["profiles"]}
+                        for i in range(len(arrays[f"profile_{meta['profiles'][0]}"]))]
+        if meta["steady_previous"]:
+            previous = {k: arrays[f"steady_{k}"] for k in meta["steady_previous"]}
+        if slugs is not None:
+            slugs.restore(meta["slugs"], arrays)
+        if frames is not None and meta["frames"] is not None:
+            frames.frames = [Path(p) for p in meta["frames"]["files"]]
+            limits = meta["frames"]["limits"]
+            frames.scale.limits = None if limits is None else tuple(limits)
+        if vtk is not None and meta["vtk"] is not None:
+            vtk.written = [(Path(p), t) for p, t in meta["vtk"]]
+
+    def save_checkpoint():
+        arrays = {f"steady_{k}": v for k, v in (previous or {}).items()}
+        if profiles:
+            arrays.update({f"profile_{k}": np.stack([p[k] for p in profiles])
+                           for k in profiles[0]})
+        slug_meta = None
+        if slugs is not None:
+            slug_meta, slug_arrays = slugs.state()
+            arrays.update(slug_arrays)
+        wall = clock["wall_before_s"] + time.perf_counter() - wall_start
+        meta = {"step": solver.steps, "time": solver.time, "live": live,
+                "pending": [list(row) for row in pending], "history": history,
+                "steady_change": steady_change,
+                "clock": {**clock, "wall_before_s": wall,
+                          "segments": clock["segments"] + [{**segment, "to_step": solver.steps,
+                                                            "wall_time_s": wall
+                                                            - clock["wall_before_s"]}]},
+                "profiles": list(profiles[0]) if profiles else [],
+                "steady_previous": list(previous or {}), "slugs": slug_meta,
+                "frames": None if frames is None else {
+                    "files": [str(p) for p in frames.frames],
+                    "limits": None if frames.scale.limits is None else list(frames.scale.limits)},
+                "vtk": None if vtk is None else [[str(p), t] for p, t in vtk.written]}
+        meta = json.loads(json.dumps(meta, default=_json_value))
+        checkpoint.write(out / checkpoint.FILENAME, checkpoint.capture(solver, meta, arrays))
 
     def record():
         diag = solver.diagnostics()
@@ -387,9 +492,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
             frames.write(snap)
         return snap
 
-    snapshot = record()
-    compute_time = 0.0
-    first_chunk = None  # (steps, seconds) of the first call, which includes kernel compilation
+    snapshot = record() if saved is None else solver.snapshot()
     try:
         while solver.steps < total:
             while pending and pending[0][0] <= solver.steps:
@@ -399,16 +502,21 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                        (solver.steps // check_every + 1) * check_every]
             if pending:
                 targets.append(pending[0][0])
-            if steady_every:
-                targets.append((solver.steps // steady_every + 1) * steady_every)
-            if sample_every:
-                targets.append((solver.steps // sample_every + 1) * sample_every)
+            for every in (steady_every, sample_every, checkpoint_every):
+                if every:
+                    targets.append((solver.steps // every + 1) * every)
             n = min(targets) - solver.steps
             t0 = time.perf_counter()
             solver.step(n)
-            compute_time += time.perf_counter() - t0
-            if first_chunk is None:
-                first_chunk = (n, compute_time)
+            seconds = time.perf_counter() - t0
+            clock["compute_time_s"] += seconds
+            if segment_first_call is None:
+                segment_first_call = (n, seconds)
+                if clock["first_call_s"] is None:
+                    clock["first_call_s"] = seconds
+            else:
+                clock["timed_steps"] += n
+                clock["timed_s"] += seconds
             if solver.steps % check_every == 0 or solver.steps == total:
                 problem = solver.stability_problem()
                 if problem:
@@ -425,6 +533,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                 slugs.sample(solver.snapshot())
             if output_now:
                 snapshot = record()
+            if checkpoint_every and (solver.steps % checkpoint_every == 0 or steady_now
+                                     or solver.steps == total):
+                save_checkpoint()
             if bar:
                 bar.update(solver.steps, f"Ma={solver.diagnostics()['mach']:.3f}"
                            if output_now else "")
@@ -445,10 +556,10 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     movie = None
     if frames is not None and case.output.movie and len(frames.frames) > 1:
         movie = write_movie(frames.frames, out / "movie", fps=case.output.fps)
-    wall = time.perf_counter() - wall_start
-    timed_steps, timed_s = solver.steps, compute_time  # throughput excludes the compiling call
-    if first_chunk and solver.steps > first_chunk[0]:
-        timed_steps, timed_s = solver.steps - first_chunk[0], compute_time - first_chunk[1]
+    wall_segment = time.perf_counter() - wall_start
+    timed_steps, timed_s = clock["timed_steps"], clock["timed_s"]
+    if timed_s <= 0 and segment_first_call:  # one call only: its time, compilation included
+        timed_steps, timed_s = segment_first_call
     rate = timed_steps * solver.work_per_step / timed_s if timed_s > 0 else None
     if case.method == "lbm":
         work = {"node_updates": solver.steps * solver.work_per_step,
@@ -456,12 +567,16 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     else:
         work = {"particle_steps": solver.steps * solver.work_per_step,
                 "particle_steps_per_s": rate}
+    segments = clock["segments"] + [{**segment, "to_step": solver.steps,
+                                     "wall_time_s": wall_segment}]
     summary = {
         "case": case.name, "method": case.method, "status": status, "diagnosis": diagnosis,
         "arch": info.arch, "precision": info.precision, "threads": info.threads,
-        "wall_time_s": wall, "compute_time_s": compute_time,
+        "wall_time_s": clock["wall_before_s"] + wall_segment,
+        "compute_time_s": clock["compute_time_s"],
         "steps": solver.steps, "simulated_time_s": solver.time, **work,
-        "first_call_s": first_chunk[1] if first_chunk else None,
+        "first_call_s": clock["first_call_s"],
+        **({"segments": segments} if len(segments) > 1 else {}),
         "reynolds": case.reynolds, case.method: solver.describe(),
         "mach_prescribed": solver.mach_prescribed,
         "steady_change": steady_change if math.isfinite(steady_change) else None,

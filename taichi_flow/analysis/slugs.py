@@ -81,6 +81,17 @@ class SlugMonitor:
         self.holdup_xt: list[np.ndarray] = []
         self.rows: list[dict] = []
 
+    def state(self) -> tuple[dict, dict]:
+        """What a checkpoint keeps: (JSON-able lists, arrays)."""
+        meta = {"times": self.times, "row_times": self.row_times, "rows": self.rows}
+        arrays = {"slug_holdup_xt": np.array(self.holdup_xt)} if self.holdup_xt else {}
+        return meta, arrays
+
+    def restore(self, meta: dict, arrays: dict) -> None:
+        """The monitor as :meth:`state` saved it (a resumed run)."""
+        self.times, self.row_times, self.rows = meta["times"], meta["row_times"], meta["rows"]
+        self.holdup_xt = list(arrays.get("slug_holdup_xt", []))
+
     def _grid(self, snapshot: dict) -> dict:
         if snapshot["kind"] == "particles":
             from .particles import particle_grid

@@ -349,6 +349,10 @@ class Output(Strict):
     fps: int = Field(12, ge=1, le=120)
     renderer: Literal["matplotlib", "ggui"] = Field(
         "matplotlib", description="frame renderer; ggui falls back to matplotlib without Vulkan")
+    checkpoint_interval: float | None = Field(None, gt=0, description=(
+        "s of simulated time between checkpoints (checkpoint.npz: the whole solver and run "
+        "state, one file overwritten each time, also written at the end) from which "
+        "`taichi-flow run --resume RUN_DIR` continues the run bit for bit; none by default"))
 
 
 class Ghia(Strict):

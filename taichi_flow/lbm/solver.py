@@ -27,6 +27,7 @@ from ..geometry.disturbance import load_side_ramps
 from . import lattice
 from .boundaries import SideSpec, make_boundaries
 from .collision import make_collide
+from .host_state import lattice_host_state, restore_lattice_host_state
 
 
 def padded_extents(nx: int, ny: int, nbytes: int) -> tuple[int, int]:
@@ -198,6 +199,9 @@ class LBMSolver:
         self.steps, self.time = 0, 0.0
         self._fields_cache = None
         self._set_ramp(0.0)
+
+    host_state = lattice_host_state  # checkpoint counters (taichi_flow.checkpoint)
+    restore_host_state = restore_lattice_host_state
 
     def _set_ramp(self, t: float) -> None:
         """The velocity sides' ramp factors at time t; ``_ramping`` while any is below 1."""

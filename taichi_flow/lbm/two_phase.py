@@ -52,6 +52,7 @@ from ..geometry.regions import inside_box, second_fluid_fraction
 from . import colour, lattice
 from .collision import guo_moments, relax_moments
 from .gradient import gradient
+from .host_state import lattice_host_state, restore_lattice_host_state
 from .lattice import EX, EY, OPP
 from .recolouring import recoloured_red_i
 from .solver import padded_extents
@@ -714,6 +715,9 @@ class ColourGradientSolver:
         self._move_inlet_spans()
         self._update_moments()
         self._fields_cache = None
+
+    host_state = lattice_host_state  # checkpoint counters (taichi_flow.checkpoint)
+    restore_host_state = restore_lattice_host_state
 
     def _write_inlet_data(self) -> None:
         """open_data: the inlet velocities times the live inlet_scale (phase map kept)."""

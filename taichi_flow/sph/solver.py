@@ -370,6 +370,20 @@ class SPHSolver:
         self.max_acceleration = 0.0
         self._host_cache = None
 
+    def host_state(self) -> dict:
+        """The counters a checkpoint keeps besides the fields (taichi_flow.checkpoint)."""
+        return {"steps": self.steps, "particles": self.state.n,
+                "controls": {name: c.value for name, c in self.controls.items()}}
+
+    def restore_host_state(self, host: dict) -> None:
+        """Counters of :meth:`host_state`, after the checkpoint's fields were loaded."""
+        self.steps, self.state.n = int(host["steps"]), int(host["particles"])
+        self.time = self.steps * self.dt
+        for name, value in host["controls"].items():
+            self.controls[name].value = value
+        self._host_cache = None
+        self._read_max_acceleration()
+
     def _wall_scale(self) -> float:
         """Live wall speed over the case's (1 without the control)."""
         control = self.controls.get("wall_speed")

@@ -1,0 +1,123 @@
+"""A checkpoint.npz for an SPH run made before checkpoints existed, from its last VTU output, so
+that ``taichi-flow run --resume RUN_DIR --set time.t_end=...`` can extend it.
+
+The VTU holds x^n, the predicted u^n, ρ, p, kind, id and neighbour count of every particle; mass,
+phase and the wall data come from the case's initial particles by id (they never change). The
+leapfrog's half-step velocity, not written, is rebuilt as u^{n-1/2} = u^n − ½Δt a^n with a^n
+computed from (x^n, u^n) by the solver's own passes, where the run used a^{n-1}: a one-off
+difference of ½Δt² |da/dt| per particle, the order of the scheme's local error. So the continued
+run is not bit-identical to one made in one go (a resume from a real checkpoint is). The series,
+frames and VTK lists and the run clock come from the run's series.csv, frames/, vtk/ and
+summary.json. Refused: inlet/outlet buffers (their pool state is not in the VTU), the continuity
+equation (ρ̇^{n-1}), live controls.
+
+    python benchmarks/checkpoint_from_vtu.py RUN_DIR [--vtu RUN_DIR/vtk/fields_0091074.vtu]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+from pathlib import Path
+
+import meshio
+import numpy as np
+
+from taichi_flow import backend, checkpoint
+from taichi_flow.config.loading import load_case
+from taichi_flow.geometry import FLUID
+from taichi_flow.simulation import make_solver
+
+
+def _value(text: str):
+    if text == "":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("run", type=Path)
+    parser.add_argument("--vtu", type=Path, help="default: the last vtk/fields_*.vtu")
+    args = parser.parse_args()
+    run_dir = args.run
+    case = load_case(run_dir / "case.yaml")
+    if case.method != "sph" or case.boundaries.left.type == "velocity" \
+            or case.sph.density == "continuity":
+        raise SystemExit("only SPH runs without inlet/outlet buffers and with the summation "
+                         "density can be rebuilt from a VTU")
+    vtu = args.vtu or sorted((run_dir / "vtk").glob("fields_*.vtu"))[-1]
+    step = int(vtu.stem.split("_")[-1])
+    summary = json.loads((run_dir / "summary.json").read_text())
+    with (run_dir / "series.csv").open(newline="") as handle:
+        rows = [{k: _value(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+    rows = [r for r in rows if r["step"] <= step]
+    if rows[-1]["step"] != step:
+        raise SystemExit(f"series.csv has no row at step {step}")
+
+    info = backend.init(arch="cpu", precision=case.backend.precision, threads=1)
+    solver = make_solver(case)
+    st = solver.state
+    initial = {name: st.numpy(name) for name in ("m", "phase", "kind", "wall_u", "wall_n")
+               + (("wall_sigma",) if "wall_sigma" in st.scalar_fields else ())
+               + (("wall_side",) if st.wall_side is not None else ())}
+    mesh = meshio.read(vtu)
+    pid = np.asarray(mesh.point_data["id"], dtype=np.int64)
+    by_id = {name: values[pid] for name, values in initial.items()}
+    if not np.array_equal(by_id["kind"], mesh.point_data["kind"]):
+        raise SystemExit(f"{vtu}: particle kinds differ from the case's initial particles")
+    x = mesh.points[:, :2]
+    u = mesh.point_data["u"][:, :2]
+    rho = mesh.point_data["rho"]
+    st.load(x=x, u=u, v_half=u, a=np.zeros_like(u), rho=rho, theta=rho / by_id["m"],
+            vol=by_id["m"] / rho, p=mesh.point_data["p"], pid=pid.astype(np.int32),
+            neighbours=mesh.point_data["neighbours"].astype(np.int32), **by_id)
+    solver.steps, solver.time = step, step * solver.dt
+    for name in ("neighbour_build", "density", "walls", "forces"):  # a^n at (x^n, u^n)
+        solver._passes[name](st.n, solver.dt, 0)
+    a = st.numpy("a")
+    fluid = by_id["kind"] == FLUID
+    st.load(v_half=np.where(fluid[:, None], u - 0.5 * solver.dt * a, u))
+    solver._max_acc2[None] = float(rows[-1]["max_acceleration"]) ** 2
+    solver.restore_host_state({"steps": step, "particles": st.n, "controls": {}})
+
+    compute, first = summary["compute_time_s"], summary["first_call_s"]
+    rate = summary["particle_steps_per_s"]
+    timed_steps = round(rate * (compute - first) / st.n)
+    frames = sorted(str(p) for p in (run_dir / "frames").glob("frame_*.png"))
+    times = {r["step"]: r["time"] for r in rows}
+    vtk = [[str(p), times[int(p.stem.split("_")[-1])]]
+           for p in sorted((run_dir / "vtk").glob("fields_*.vtu"))
+           if int(p.stem.split("_")[-1]) <= step]
+    history = [{k: v for k, v in r.items() if k != "steady_change"} for r in rows]
+    meta = {"step": step, "time": solver.time, "live": False, "pending": [],
+            "history": history, "steady_change": math.inf,
+            "clock": {"compute_time_s": compute, "timed_steps": timed_steps,
+                      "timed_s": compute - first, "first_call_s": first,
+                      "wall_before_s": summary["wall_time_s"],
+                      "segments": [{"from_step": 0, "threads": summary["threads"],
+                                    "arch": summary["arch"], "to_step": step,
+                                    "wall_time_s": summary["wall_time_s"],
+                                    "rebuilt_from": vtu.name}]},
+            "profiles": [], "steady_previous": [], "slugs": None,
+            "frames": {"files": frames, "limits": None} if frames else None,
+            "vtk": vtk}
+    meta = json.loads(json.dumps(meta, default=float))
+    path = checkpoint.write(run_dir / checkpoint.FILENAME, checkpoint.capture(solver, meta))
+    speed = np.hypot(*a[fluid].T)
+    print(f"{path}: step {step}, t = {solver.time:.6g} s, {st.n} particles on {info.arch}; "
+          f"|a^n| of the fluid: median {np.median(speed):.3g}, max {speed.max():.3g} m/s², "
+          f"so ½Δt|a| ≤ {0.5 * solver.dt * speed.max():.3g} m/s against max |u| "
+          f"{np.hypot(*u[fluid].T).max():.3g} m/s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,111 @@
+"""Checkpoint and ``--resume``: a run stopped at its checkpoint and resumed ends bit for bit where
+the same run made in one go ends (one thread, so that no atomic sums reorder), for each solver."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from taichi_flow.checkpoint import FILENAME, CheckpointError
+from taichi_flow.cli import main
+from taichi_flow.config.cgm_params import derive_colour_gradient
+from taichi_flow.config.loading import load_case
+from taichi_flow.config.sph_params import derive_sph
+from taichi_flow.config.units import derive
+from taichi_flow.simulation import run
+
+CASES = Path(__file__).resolve().parents[1] / "cases"
+SCENES = {  # what each exercises besides the solver's own state
+    "sph-tension-wetting-solids": ("capillary-rise-sph.yaml", ["sph.resolution=24"]),
+    "sph-inlet-outlet-buffers": ("inlet-outlet-check-sph.yaml", ["sph.resolution=16"]),
+    "lbm-colour-gradient-slugs": ("slug-periodic-re50-quick-lbm.yaml", ["lbm.resolution=16"]),
+    "lbm-cavity-ghia-average": ("cavity-re100-lbm.yaml", [
+        "lbm.resolution=16", "analysis.average_last=1e9", "steady.tolerance=1e-30"]),
+}
+STEPS = 24  # in one go; the interrupted run stops at its checkpoint after STEPS / 2
+
+
+def _case(name, sets, t_end_steps=None, dt=None, more=()):
+    sets = [*sets, "backend.threads=1", "output.movie=false", *more]
+    if dt is not None:  # t_end, outputs and checkpoints on whole steps
+        sets += [f"time.t_end={t_end_steps * dt!r}", f"output.interval={STEPS // 4 * dt!r}",
+                 f"output.checkpoint_interval={STEPS // 2 * dt!r}"]
+        if "cavity" in name:
+            sets.append(f"steady.interval={STEPS // 8 * dt!r}")
+    return load_case(CASES / name, sets)
+
+
+def _dt(name, sets) -> float:
+    case = _case(name, sets)
+    if case.method == "sph":
+        return derive_sph(case).dt
+    return (derive_colour_gradient(case) if case.second_fluid else derive(case)).units.dt
+
+
+@pytest.fixture(scope="module", params=list(SCENES))
+def runs(request, tmp_path_factory):
+    name, sets = SCENES[request.param]
+    dt = _dt(name, sets)
+    base = tmp_path_factory.mktemp(request.param)
+    whole = run(_case(name, sets, STEPS, dt), base / "whole", progress=False)
+    run(_case(name, sets, STEPS // 2, dt), base / "split", progress=False)
+    resumed = run(load_case(base / "split" / "case.yaml", [f"time.t_end={STEPS * dt!r}"]),
+                  base / "split", resume=True, progress=False)
+    return whole, resumed, base
+
+
+def test_resumed_run_ends_bit_for_bit_where_the_uninterrupted_run_does(runs):
+    whole, resumed, base = runs
+    assert whole.summary["steps"] == resumed.summary["steps"] == STEPS
+    a, b = whole.snapshot, resumed.snapshot
+    if "positions" in a:
+        assert np.array_equal(a["positions"], b["positions"])
+    assert set(a["fields"]) == set(b["fields"])
+    for key, values in a["fields"].items():
+        assert np.array_equal(np.asarray(values), np.asarray(b["fields"][key])), key
+    # the series, the metrics (history-based ones included) and the output lists go on
+    assert (base / "whole/series.csv").read_text() == (base / "split/series.csv").read_text()
+    timing = {"particle_steps_per_s"}
+    ma, mb = whole.summary["metrics"], resumed.summary["metrics"]
+    assert {k: v for k, v in ma.items() if k not in timing} == \
+        {k: v for k, v in mb.items() if k not in timing}
+    assert [s["to_step"] for s in resumed.summary["segments"]] == [STEPS // 2, STEPS]
+    for folder, pattern in (("frames", "frame_*.png"), ("vtk", "fields_*")):
+        names = sorted(p.name for p in (base / "whole" / folder).glob(pattern))
+        assert names == sorted(p.name for p in (base / "split" / folder).glob(pattern))
+    pvd = [(base / run_dir / "vtk/fields.pvd").read_text().count("<DataSet")
+           for run_dir in ("whole", "split")]
+    assert pvd[0] == pvd[1] == STEPS // (STEPS // 4) + 1
+
+
+def test_resume_refuses_a_changed_case_a_past_t_end_and_a_missing_checkpoint(runs, capsys):
+    whole, _, base = runs
+    split = base / "split"
+    case_yaml = split / "case.yaml"
+    physics = "fluid.viscosity=0.5" if whole.summary["method"] == "sph" else "fluid.density=2.0"
+    with pytest.raises(ValueError, match="fluid"):
+        run(load_case(case_yaml, [physics]), split, resume=True, progress=False)
+    with pytest.raises(ValueError, match="time.t_end"):
+        run(load_case(case_yaml, ["time.t_end=1e-9"]), split, resume=True, progress=False)
+    no_checkpoint = base / "empty"
+    no_checkpoint.mkdir(exist_ok=True)
+    (no_checkpoint / "case.yaml").write_text(case_yaml.read_text())
+    with pytest.raises(CheckpointError, match="checkpoint_interval"):
+        run(load_case(case_yaml), no_checkpoint, resume=True, progress=False)
+    # the command line: exit code 2 and one line naming the problem, no traceback
+    assert main(["run", "--resume", str(no_checkpoint), "--quiet"]) == 2
+    assert "no checkpoint" in capsys.readouterr().err
+    assert main(["run", "cases/x.yaml", "--resume", str(split)]) == 2
+
+
+def test_checkpoint_holds_the_solver_fields_and_the_run_state(runs):
+    _, resumed, base = runs
+    with np.load(base / "split" / FILENAME) as data:
+        meta = json.loads(str(data["meta"]))
+        device = [k for k in data.files if k.startswith("device/")]
+    assert meta["step"] == STEPS and len(meta["history"]) == STEPS // (STEPS // 4) + 1
+    assert device  # populations or particles, by their path in the solver
+    kind = resumed.summary["method"]
+    expected = {"sph": "device/state.x", "lbm": "device/f.0"}[kind]
+    assert any(k.startswith(expected) for k in device)
