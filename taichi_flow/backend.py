@@ -117,6 +117,13 @@ def describe() -> dict:
     return {"taichi": ".".join(map(str, ti.__version__)), "cores": os.cpu_count()}
 
 
+def field_array_shape(field) -> tuple:
+    """The shape of ``field.to_numpy()`` without copying the field."""
+    if isinstance(field, ti.MatrixField):
+        return tuple(field.shape) + ((field.n,) if field.ndim == 1 else (field.n, field.m))
+    return tuple(field.shape)
+
+
 def device_fields(root) -> dict:
     """Every Taichi field reachable from ``root`` through attributes, lists, tuples and dicts of
     taichi_flow objects, by dotted path (``state.x``, ``f.0.1``): the device state a checkpoint

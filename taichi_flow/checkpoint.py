@@ -1,8 +1,11 @@
 """Checkpoints: a run's whole state in ``checkpoint.npz``, so ``taichi-flow run --resume RUN_DIR``
 continues it bit for bit (same case, same backend precision; t_end may grow).
 
-Solver state: every Taichi field the solver owns (backend.device_fields: populations, particles,
-neighbour grid, accumulators) plus its host counters (``solver.host_state()``). Run state: what
+Solver state: every Taichi field reachable from the solver's attributes (backend.device_fields:
+populations, particles, neighbour grid, accumulators) plus its host counters
+(``solver.host_state()``); a field held only by a kernel's closure is not saved, so such fields
+must be per-step scratch or fixed geometry (today: the RKL2 stage buffers, the LBM solid-node
+list), which tests/test_checkpoint.py checks by resuming bit for bit. Run state: what
 the run loop carries (diagnostics history, averaging windows, the writers' file lists) as JSON,
 and its arrays. The file is written next to itself and renamed, so a run killed while writing
 keeps the previous checkpoint.
@@ -12,6 +15,7 @@ from __future__ import annotations
 
 import json
 import os
+import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -50,9 +54,12 @@ def write(path: Path | str, checkpoint: Checkpoint) -> Path:
     payload = {f"device/{k}": v for k, v in checkpoint.device.items()}
     payload.update({f"run/{k}": np.asarray(v) for k, v in checkpoint.arrays.items()})
     payload["meta"] = np.array(json.dumps(checkpoint.meta))
-    with tmp.open("wb") as handle:
-        np.savez(handle, **payload)
-    os.replace(tmp, path)
+    try:
+        with tmp.open("wb") as handle:
+            np.savez(handle, **payload)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
     return path
 
 
@@ -66,7 +73,7 @@ def read(path: Path | str) -> Checkpoint:
             meta = json.loads(str(data["meta"]))
             device = {k[7:]: data[k] for k in data.files if k.startswith("device/")}
             arrays = {k[4:]: data[k] for k in data.files if k.startswith("run/")}
-    except (OSError, ValueError, KeyError) as err:
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as err:
         raise CheckpointError(f"{path} is not a readable checkpoint: {err}") from None
     if meta.get("format") != FORMAT:
         raise CheckpointError(f"{path} has checkpoint format {meta.get('format')!r}; this "
@@ -89,7 +96,7 @@ def restore(solver, checkpoint: Checkpoint) -> None:
                                           (("fields it lacks", missing),
                                            ("fields the solver lacks", extra)) if names))
     for path, f in fields.items():
-        values, shape = checkpoint.device[path], f.to_numpy().shape
+        values, shape = checkpoint.device[path], backend.field_array_shape(f)
         if values.shape != shape:
             raise CheckpointError(f"checkpoint field {path} has shape {values.shape}, the "
                                   f"solver's {shape}")

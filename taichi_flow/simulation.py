@@ -306,7 +306,10 @@ def make_frame_writer(case, directory: Path, quantity: str | None = None):
                        limits=limits, title=case.name)
 
 
-RESUMABLE_KEYS = ("time.t_end", "backend", "output")  # what a resumed run may change
+# what a resumed run may change: not the physics, the precision or the frames' look
+RESUMABLE_KEYS = ("time.t_end", "backend.arch", "backend.threads", "output.interval",
+                  "output.checkpoint_interval", "output.vtk", "output.frames", "output.movie",
+                  "output.fps")
 
 
 def _differences(a, b, path: str = "") -> list[str]:
@@ -318,25 +321,49 @@ def _differences(a, b, path: str = "") -> list[str]:
 
 
 def check_resumable(case, out: Path, saved: checkpoint.Checkpoint) -> None:
-    """A case may resume the run in ``out`` if only t_end (not below the checkpoint's time), the
-    backend and the outputs differ from the run's case.yaml; ValueError naming the keys if not."""
+    """A case may resume the run in ``out`` if it differs from the run's case.yaml only in
+    RESUMABLE_KEYS, with t_end not a step before the checkpoint and the checkpoint's precision;
+    ValueError naming the keys if not (before anything compiles)."""
     from .config.loading import load_case
 
     stored = load_case(out / "case.yaml").model_dump(mode="json")
     changed = [k for k in _differences(stored, case.model_dump(mode="json"))
-               if not any(k == r or k.startswith(r + ".") for r in RESUMABLE_KEYS)]
+               if k not in RESUMABLE_KEYS]
     if changed:
         raise ValueError(f"--resume {out}: the case differs from the run's case.yaml in "
                          f"{', '.join(changed)}; a resumed run may change only "
                          f"{', '.join(RESUMABLE_KEYS)}")
-    if case.time.t_end < saved.meta["time"]:
+    if saved.meta["precision"] != case.backend.precision:
+        raise ValueError(f"--resume {out}: backend.precision = {case.backend.precision}, but "
+                         f"the checkpoint holds {saved.meta['precision']} fields")
+    step, t = saved.meta["step"], saved.meta["time"]
+    if step and case.time.t_end < t - t / step:  # the run's last step may pass t_end
         raise ValueError(f"--resume {out}: time.t_end = {case.time.t_end:g} s is before the "
-                         f"checkpoint's t = {saved.meta['time']:.6g} s")
+                         f"checkpoint's t = {t:.6g} s")
+
+
+def _restore_outputs(out: Path, meta: dict, frames, vtk) -> None:
+    """A resumed run's frame and VTK lists (paths relative to ``out``); files a killed segment
+    wrote after the checkpoint are deleted, so that the movie and .pvd hold no stale output."""
+    if meta["frames"] is not None:
+        kept = [out / p for p in meta["frames"]["files"]]
+        for stale in set((out / "frames").glob("frame_*.png")) - set(kept):
+            stale.unlink()
+        if frames is not None:
+            frames.frames = kept
+            limits = meta["frames"]["limits"]
+            frames.scale.limits = None if limits is None else tuple(limits)
+    if meta["vtk"] is not None:
+        kept = [(out / p, t) for p, t in meta["vtk"]]
+        for stale in set((out / "vtk").glob("fields_*.vt[iu]")) - {p for p, _ in kept}:
+            stale.unlink()
+        if vtk is not None:
+            vtk.written = kept
 
 
 def _json_value(value):
     """numpy scalars and arrays as plain JSON values (checkpoint metadata)."""
-    return value.tolist() if hasattr(value, "tolist") else float(value)
+    return value.tolist()
 
 
 def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
@@ -369,13 +396,14 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         out = prepare_directory(out, overwrite)
         pending = sorted(replay or [], key=lambda r: r[0])
         live = bool(replay)
-    (out / "case.yaml").write_text(case_to_yaml(case))
+        (out / "case.yaml").write_text(case_to_yaml(case))
     info = backend.init(arch=arch or case.backend.arch, precision=case.backend.precision,
                         threads=case.backend.threads)
     wall_start = time.perf_counter()
     solver = make_solver(case, live=live)
     if saved is not None:
         checkpoint.restore(solver, saved)
+        (out / "case.yaml").write_text(case_to_yaml(case))  # the resumed run's t_end etc.
     unknown = sorted({name for _, name, _ in pending} - set(solver.controls))
     if unknown:
         raise ValueError(f"replay names controls this case does not have: {', '.join(unknown)}"
@@ -407,7 +435,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     sample_every = to_steps(slugs.sample_interval) if slugs is not None else None
     series = SeriesWriter(out / "series.csv", columns,
                           resume_at_step=solver.steps if saved is not None else None)
-    history, profiles = [], []
+    history, profiles, profile_times = [], [], []
     average_from = case.time.t_end - case.analysis.average_last - 1e-9 * case.time.t_end
     vtk = VtkSeries(out / "vtk") if case.output.vtk else None
     frames = make_frame_writer(case, out / "frames") if case.output.frames else None
@@ -416,27 +444,27 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
     # throughput excludes each segment's first call, which includes kernel compilation
     clock = {"compute_time_s": 0.0, "timed_steps": 0, "timed_s": 0.0, "first_call_s": None,
              "wall_before_s": 0.0, "segments": []}
-    segment = {"from_step": solver.steps, "threads": info.threads, "arch": info.arch}
+    segment = {"from_step": solver.steps, "threads": info.threads, "arch": info.arch,
+               "timed_steps": 0, "timed_s": 0.0}
     segment_first_call = None
+    carried = {"frames": None, "vtk": None}  # output lists kept while a segment writes none
 
     if saved is not None:
         meta, arrays = saved.meta, saved.arrays
         history = meta["history"]
         steady_change = meta["steady_change"]
         clock.update(meta["clock"])
-        if meta["profiles"]:
-            profiles = [{k: arrays[f"profile_{k}"][i] for k in meta["profiles"]}
-                        for i in range(len(arrays[f"profile_{meta['profiles'][0]}"]))]
+        # the averaging window of this run's t_end (a longer t_end moves it)
+        times = meta.get("profile_times", [])
+        keep = [i for i, t in enumerate(times) if t >= average_from]
+        profile_times = [times[i] for i in keep]
+        profiles = [{k: arrays[f"profile_{k}"][i] for k in meta["profiles"]} for i in keep]
         if meta["steady_previous"]:
             previous = {k: arrays[f"steady_{k}"] for k in meta["steady_previous"]}
         if slugs is not None:
             slugs.restore(meta["slugs"], arrays)
-        if frames is not None and meta["frames"] is not None:
-            frames.frames = [Path(p) for p in meta["frames"]["files"]]
-            limits = meta["frames"]["limits"]
-            frames.scale.limits = None if limits is None else tuple(limits)
-        if vtk is not None and meta["vtk"] is not None:
-            vtk.written = [(Path(p), t) for p, t in meta["vtk"]]
+        _restore_outputs(out, meta, frames, vtk)
+        carried = {"frames": meta["frames"], "vtk": meta["vtk"]}
 
     def save_checkpoint():
         arrays = {f"steady_{k}": v for k, v in (previous or {}).items()}
@@ -447,20 +475,21 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         if slugs is not None:
             slug_meta, slug_arrays = slugs.state()
             arrays.update(slug_arrays)
-        wall = clock["wall_before_s"] + time.perf_counter() - wall_start
+        wall = time.perf_counter() - wall_start
         meta = {"step": solver.steps, "time": solver.time, "live": live,
                 "pending": [list(row) for row in pending], "history": history,
                 "steady_change": steady_change,
-                "clock": {**clock, "wall_before_s": wall,
-                          "segments": clock["segments"] + [{**segment, "to_step": solver.steps,
-                                                            "wall_time_s": wall
-                                                            - clock["wall_before_s"]}]},
+                "clock": {**clock, "wall_before_s": clock["wall_before_s"] + wall,
+                          "segments": clock["segments"] + [
+                              {**segment, "to_step": solver.steps, "wall_time_s": wall}]},
                 "profiles": list(profiles[0]) if profiles else [],
+                "profile_times": profile_times,
                 "steady_previous": list(previous or {}), "slugs": slug_meta,
-                "frames": None if frames is None else {
-                    "files": [str(p) for p in frames.frames],
+                "frames": carried["frames"] if frames is None else {
+                    "files": [str(p.relative_to(out)) for p in frames.frames],
                     "limits": None if frames.scale.limits is None else list(frames.scale.limits)},
-                "vtk": None if vtk is None else [[str(p), t] for p, t in vtk.written]}
+                "vtk": carried["vtk"] if vtk is None else [
+                    [str(p.relative_to(out)), t] for p, t in vtk.written]}
         meta = json.loads(json.dumps(meta, default=_json_value))
         checkpoint.write(out / checkpoint.FILENAME, checkpoint.capture(solver, meta, arrays))
 
@@ -486,6 +515,7 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                 snap["time"] >= average_from:
             profiles.append(ghia_profiles(snap, case.analysis.ghia.re, case.reference.velocity,
                                           case.reference.length))
+            profile_times.append(float(snap["time"]))
         if vtk is not None:
             vtk.write(snap)
         if frames is not None:
@@ -515,8 +545,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                 if clock["first_call_s"] is None:
                     clock["first_call_s"] = seconds
             else:
-                clock["timed_steps"] += n
-                clock["timed_s"] += seconds
+                for tally in (clock, segment):
+                    tally["timed_steps"] += n
+                    tally["timed_s"] += seconds
             if solver.steps % check_every == 0 or solver.steps == total:
                 problem = solver.stability_problem()
                 if problem:
@@ -535,6 +566,10 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
                 snapshot = record()
             if checkpoint_every and (solver.steps % checkpoint_every == 0 or steady_now
                                      or solver.steps == total):
+                problem = solver.stability_problem()  # never replace a good checkpoint by NaN
+                if problem:
+                    status, diagnosis = "unstable", problem
+                    break
                 save_checkpoint()
             if bar:
                 bar.update(solver.steps, f"Ma={solver.diagnostics()['mach']:.3f}"

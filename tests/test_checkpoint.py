@@ -1,5 +1,6 @@
-"""Checkpoint and ``--resume``: a run stopped at its checkpoint and resumed ends bit for bit where
-the same run made in one go ends (one thread, so that no atomic sums reorder), for each solver."""
+"""Checkpoint and ``--resume``: a run stopped at its checkpoint (or killed after it) and resumed
+ends bit for bit where the same run made in one go ends (one thread, so that no atomic sums
+reorder), for each solver; what a resume refuses."""
 
 import json
 from pathlib import Path
@@ -21,7 +22,7 @@ SCENES = {  # what each exercises besides the solver's own state
     "sph-inlet-outlet-buffers": ("inlet-outlet-check-sph.yaml", ["sph.resolution=16"]),
     "lbm-colour-gradient-slugs": ("slug-periodic-re50-quick-lbm.yaml", ["lbm.resolution=16"]),
     "lbm-cavity-ghia-average": ("cavity-re100-lbm.yaml", [
-        "lbm.resolution=16", "analysis.average_last=1e9", "steady.tolerance=1e-30"]),
+        "lbm.resolution=16", "steady.tolerance=1e-30"]),
 }
 STEPS = 24  # in one go; the interrupted run stops at its checkpoint after STEPS / 2
 
@@ -31,8 +32,9 @@ def _case(name, sets, t_end_steps=None, dt=None, more=()):
     if dt is not None:  # t_end, outputs and checkpoints on whole steps
         sets += [f"time.t_end={t_end_steps * dt!r}", f"output.interval={STEPS // 4 * dt!r}",
                  f"output.checkpoint_interval={STEPS // 2 * dt!r}"]
-        if "cavity" in name:
-            sets.append(f"steady.interval={STEPS // 8 * dt!r}")
+        if "cavity" in name:  # averaging window: the last two outputs of the whole run
+            sets += [f"steady.interval={STEPS // 8 * dt!r}",
+                     f"analysis.average_last={1.5 * (STEPS // 4) * dt!r}"]
     return load_case(CASES / name, sets)
 
 
@@ -80,23 +82,36 @@ def test_resumed_run_ends_bit_for_bit_where_the_uninterrupted_run_does(runs):
 
 
 def test_resume_refuses_a_changed_case_a_past_t_end_and_a_missing_checkpoint(runs, capsys):
-    whole, _, base = runs
+    _, _, base = runs
     split = base / "split"
     case_yaml = split / "case.yaml"
-    physics = "fluid.viscosity=0.5" if whole.summary["method"] == "sph" else "fluid.density=2.0"
-    with pytest.raises(ValueError, match="fluid"):
-        run(load_case(case_yaml, [physics]), split, resume=True, progress=False)
-    with pytest.raises(ValueError, match="time.t_end"):
-        run(load_case(case_yaml, ["time.t_end=1e-9"]), split, resume=True, progress=False)
-    no_checkpoint = base / "empty"
-    no_checkpoint.mkdir(exist_ok=True)
-    (no_checkpoint / "case.yaml").write_text(case_yaml.read_text())
+    before = case_yaml.read_text()
+    stored = load_case(case_yaml)
+    other = {"f32": "f64", "f64": "f32"}[stored.backend.precision]
+    refused = {"fluid.density": load_case(case_yaml, [
+                   f"fluid.density={1.25 * stored.fluid.density!r}"]),
+               "time.t_end": load_case(case_yaml, ["time.t_end=1e-9"]),
+               "backend.precision": load_case(case_yaml, [f"backend.precision={other}"]),
+               "output.frame_quantity": load_case(case_yaml, ["output.frame_quantity=pressure"])}
+    for name, case in refused.items():
+        with pytest.raises(ValueError, match=name.replace(".", r"\.")):
+            run(case, split, resume=True, progress=False)
+    assert case_yaml.read_text() == before  # a refused resume leaves the run as it was
+    empty = base / "empty"
+    empty.mkdir(exist_ok=True)
+    (empty / "case.yaml").write_text(before)
     with pytest.raises(CheckpointError, match="checkpoint_interval"):
-        run(load_case(case_yaml), no_checkpoint, resume=True, progress=False)
+        run(stored, empty, resume=True, progress=False)
+    (empty / FILENAME).write_bytes(b"not a zip file")
+    with pytest.raises(CheckpointError, match="not a readable checkpoint"):
+        run(stored, empty, resume=True, progress=False)
     # the command line: exit code 2 and one line naming the problem, no traceback
-    assert main(["run", "--resume", str(no_checkpoint), "--quiet"]) == 2
-    assert "no checkpoint" in capsys.readouterr().err
+    (empty / FILENAME).unlink()
+    assert main(["run", "--resume", str(empty), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: no checkpoint at") and "Traceback" not in err
     assert main(["run", "cases/x.yaml", "--resume", str(split)]) == 2
+    assert "takes neither a case file nor --out" in capsys.readouterr().err
 
 
 def test_checkpoint_holds_the_solver_fields_and_the_run_state(runs):
@@ -105,7 +120,52 @@ def test_checkpoint_holds_the_solver_fields_and_the_run_state(runs):
         meta = json.loads(str(data["meta"]))
         device = [k for k in data.files if k.startswith("device/")]
     assert meta["step"] == STEPS and len(meta["history"]) == STEPS // (STEPS // 4) + 1
-    assert device  # populations or particles, by their path in the solver
-    kind = resumed.summary["method"]
-    expected = {"sph": "device/state.x", "lbm": "device/f.0"}[kind]
-    assert any(k.startswith(expected) for k in device)
+    expected = {"sph": {"device/state.x", "device/state.v_half", "device/state.a"},
+                "lbm": {"device/f.0"}}[resumed.summary["method"]]
+    assert expected <= {k.rsplit(".", 1)[0] if k.startswith("device/f.") else k
+                        for k in device} | set(device)
+    assert all(not Path(p).is_absolute() for p in meta["frames"]["files"])
+
+
+class Killed(RuntimeError):
+    pass
+
+
+def test_run_killed_after_its_checkpoint_resumes_bit_for_bit(tmp_path, monkeypatch):
+    """LBM two-phase inlet/outlet with a ramped inlet (open-side fluxes, ramp factors and the
+    ramping flag cross the checkpoint): killed three quarters in, after an output written past
+    the half-way checkpoint; the resume drops that output's row, frame and VTK file, rewrites
+    them, and ends where the run in one go ends."""
+    import taichi_flow.simulation as simulation
+
+    name, sets = "inlet-outlet-check-lbm.yaml", ["lbm.resolution=10"]
+    dt = _dt(name, sets)
+    more = [f"boundaries.left.ramp_time={2 * STEPS * dt!r}"]
+    whole = run(_case(name, sets, STEPS, dt, more), tmp_path / "whole", progress=False)
+    build = simulation.make_solver
+
+    def doomed(case, live=False):
+        solver = build(case, live=live)
+        step = solver.step
+
+        def step_until_killed(n=1):
+            if solver.steps >= 3 * STEPS // 4:
+                raise Killed
+            step(n)
+
+        solver.step = step_until_killed
+        return solver
+
+    monkeypatch.setattr(simulation, "make_solver", doomed)
+    with pytest.raises(Killed):
+        run(_case(name, sets, STEPS, dt, more), tmp_path / "killed", progress=False)
+    monkeypatch.setattr(simulation, "make_solver", build)
+    killed = tmp_path / "killed"
+    assert (killed / "vtk" / f"fields_{3 * STEPS // 4:07d}.vti").is_file()  # past the checkpoint
+    resumed = run(load_case(killed / "case.yaml"), killed, resume=True, progress=False)
+    for key, values in whole.snapshot["fields"].items():
+        assert np.array_equal(values, resumed.snapshot["fields"][key]), key
+    assert (tmp_path / "whole/series.csv").read_text() == (killed / "series.csv").read_text()
+    assert whole.summary["metrics"] == resumed.summary["metrics"]
+    assert sorted(p.name for p in (killed / "vtk").iterdir()) == \
+        sorted(p.name for p in (tmp_path / "whole/vtk").iterdir())
