@@ -14,7 +14,8 @@
 # above it falls below) and two resolutions fit first-order convergence to it: 4.77 mm
 # (33 % short) at 60 across, 5.46 mm (23.5 %) at `--set sph.resolution=84` (28 across the gap,
 # 52 min), Richardson 7.19 mm = Jurin + 0.7 % (benchmarks/results/capillary-rise-sph-
-# resolution.md); 4 % would need ≈ 490 across. A finer lattice must keep the plates' faces on
+# resolution.md); 108 across: 21.9 % at 60 s, 16.2 % at 122 s and still creeping (capillary-
+# rise-sph-108-122s.md, continued with `taichi-flow run --resume`); 4 % would need ≈ 490 across. A finer lattice must keep the plates' faces on
 # lattice lines (90 is refused). The plates (5 Δp) are thinner than two supports; their
 # particles average only the fluid of their own face (geometry/box.py side vectors). Plates are
 # wall particles, a third CSF-Π phase with σ^{s,gas} = σ cos θ (sph/surface_tension.py).
