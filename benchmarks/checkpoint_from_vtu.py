@@ -10,8 +10,8 @@ error. So the continued run is not bit-identical to one made in one go (a resume
 checkpoint is). With RKL2 viscous stages the predictor is off and u^{n+1/2} = u^{n+1} exactly.
 The series, frame and VTK lists and the run clock come from series.csv, frames/, vtk/ and
 summary.json. Refused: inlet/outlet buffers (their pool state is not in the VTU), the continuity
-equation (ρ̇^n), live controls, a run still in its settling phase, a run whose last VTU is not
-its last step.
+equation (ρ̇^n), the transport-velocity formulation (ũ − u), live controls, a run still in its
+settling phase, a run whose last VTU is not its last step.
 
     python benchmarks/checkpoint_from_vtu.py RUN_DIR
 """
@@ -52,9 +52,9 @@ def main() -> None:
     run_dir = args.run
     case = load_case(run_dir / "case.yaml")
     if case.method != "sph" or case.boundaries.left.type == "velocity" \
-            or case.sph.density == "continuity":
-        raise SystemExit("only SPH runs without inlet/outlet buffers and with the summation "
-                         "density can be rebuilt from a VTU")
+            or case.sph.density == "continuity" or case.sph.transport_velocity:
+        raise SystemExit("only SPH runs without inlet/outlet buffers, with the summation "
+                         "density and without the transport velocity can be rebuilt from a VTU")
     vtu = sorted((run_dir / "vtk").glob("fields_*.vtu"))[-1]
     step = int(vtu.stem.split("_")[-1])
     summary = json.loads((run_dir / "summary.json").read_text())

@@ -85,6 +85,9 @@ def main() -> None:
     p.add_argument("--precisions", nargs="+", default=["f32", "f64"])
     p.add_argument("--threads", type=int, default=None)
     p.add_argument("--arch", choices=("cpu", "gpu"), default="cpu")
+    p.add_argument("--transport-velocity", action="store_true", help=(
+        "one more cavity row per size with sph.transport_velocity (its cost)"))
+    p.add_argument("--no-dam-break", action="store_true", help="cavity rows only")
     p.add_argument("--out", default=str(RESULTS / "sph_throughput.md"))
     args = p.parse_args()
     rows = []
@@ -92,11 +95,14 @@ def main() -> None:
         cpu = backend.init(arch=args.arch, precision=precision, threads=args.threads)
         for size in args.sizes:
             r = cavity_resolution(size)
-            case = load_case(ROOT / "cases" / "cavity-re1000-sph.yaml",
-                             [f"sph.resolution={r}", f"backend.precision={precision}"])
-            rows.append({"precision": precision, "arch": cpu.arch,
-                         **measure(case, f"cavity {r}²", args.seconds, args.repeats)})
-        for cells in (2, 1):
+            for transport in (False, True) if args.transport_velocity else (False,):
+                case = load_case(ROOT / "cases" / "cavity-re1000-sph.yaml", [
+                    f"sph.resolution={r}", f"backend.precision={precision}",
+                    f"sph.transport_velocity={str(transport).lower()}"])
+                label = f"cavity {r}²" + (", transport velocity" if transport else "")
+                rows.append({"precision": precision, "arch": cpu.arch,
+                             **measure(case, label, args.seconds, args.repeats)})
+        for cells in () if args.no_dam_break else (2, 1):
             case = load_case(ROOT / "cases" / "dam-break-sph.yaml",
                              [f"backend.precision={precision}",
                               f"sph.cells_per_support={cells}"])

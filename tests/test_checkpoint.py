@@ -20,6 +20,9 @@ CASES = Path(__file__).resolve().parents[1] / "cases"
 SCENES = {  # what each exercises besides the solver's own state
     "sph-tension-wetting-solids": ("capillary-rise-sph.yaml", ["sph.resolution=24"]),
     "sph-inlet-outlet-buffers": ("inlet-outlet-check-sph.yaml", ["sph.resolution=16"]),
+    "sph-transport-velocity": ("cavity-re1000-sph.yaml", [  # ũ − u carried to the next step
+        "sph.resolution=16", "sph.transport_velocity=true",
+        "steady={quantity: velocity, tolerance: 1.0e-30, interval: 1.0}"]),
     "lbm-colour-gradient-slugs": ("slug-periodic-re50-quick-lbm.yaml", ["lbm.resolution=16"]),
     "lbm-cavity-ghia-average": ("cavity-re100-lbm.yaml", [
         "lbm.resolution=16", "steady.tolerance=1e-30"]),

@@ -284,6 +284,12 @@ class SPH(Strict):
     shifting_coefficient: float = Field(2.0, gt=0, le=10.0, description="A_s in D = A_s h|u|Δt")
     shifting_alpha_n: float = Field(0.1, ge=0, le=1.0, description=(
         "α_n: share of the normal shift kept for heavy particles at the interface"))
+    transport_velocity: bool = Field(False, description=(
+        "transport-velocity formulation (Adami, Hu & Adams 2013): the background pressure p0 "
+        "leaves the momentum equation and moves the particles instead, x advancing with "
+        "ũ = u + ½Δt a_b, a_b = −(p0/m_a)Σ_b(Θ_a⁻² + Θ_b⁻²)∇W_ab, plus the stress "
+        "A = ρu⊗(ũ − u); confined scenes (walls, periodic sides), summation density, p0 > 0, "
+        "no surface tension; replaces sph.shifting"))
     interface_correction: float | Literal["auto"] | None = Field(None, description=(
         "ε [Pa] of the interface (fragmentation) correction −(ε/m_a)Σ_{b∉Ω_a}(Θ_a⁻² + Θ_b⁻²)"
         "∇W (thesis eq. 2.7.21 with the spec's sign); 'auto' = L_ref/h (Szewc 2016); off if "
@@ -336,6 +342,13 @@ class SPH(Strict):
         if self.density_diffusion > 0 and self.density != "continuity":
             raise ValueError("sph.density_diffusion: needs sph.density: continuity "
                              "(summation has no density equation to diffuse)")
+        return self
+
+    @model_validator(mode="after")
+    def _one_particle_regulariser(self):
+        if self.transport_velocity and self.shifting:
+            raise ValueError("sph.transport_velocity: true and sph.shifting: true — choose one "
+                             "(both move the particles off their material paths)")
         return self
 
 
@@ -467,6 +480,28 @@ class Case(Strict):
                                           b.left.second_fluid_velocity is not None):
             raise ValueError("boundaries.left: second_fluid_span/velocity need a second_fluid")
 
+    def _transport_velocity_supported(self):
+        """Adami et al. 2013: confined flows, summation density (the particle volumes follow ũ),
+        p0 > 0; not with CSF-Π, whose interfaces need p0 in the momentum equation
+        (benchmarks/results/transport-velocity.md)."""
+        s = self.sph
+        if not s.transport_velocity:
+            return
+        if s.density != "summation":
+            raise ValueError("sph.transport_velocity: needs sph.density: summation (the "
+                             "continuity rate would follow u while the particles follow ũ)")
+        if s.background_pressure == 0:
+            raise ValueError("sph.transport_velocity: needs sph.background_pressure > 0 (p0 "
+                             "drives the transport velocity; with 0 the switch does nothing)")
+        if self.surface_tension > 0:
+            raise ValueError("sph.transport_velocity: needs surface_tension: 0 (CSF-Π needs p0 in "
+                             "the momentum equation against the tensile instability)")
+        for side in SIDES:
+            kind = getattr(self.boundaries, side).type
+            if kind not in ("wall", "periodic"):
+                raise ValueError(f"sph.transport_velocity: implemented for walls and periodic "
+                                 f"sides; boundaries.{side} is '{kind}'")
+
     def _multiphase_sph_supported(self):
         """What multiphase SPH has so far (issue 5): fixed walls (with a contact angle: three-phase
         CSF-Π), periodic sides and inlet/outlet buffers."""
@@ -525,6 +560,7 @@ class Case(Strict):
                                      "second_fluid_velocity (or neither: fluid only)")
         if self.method == "sph":
             self._sph_buffers_supported()
+            self._transport_velocity_supported()
         if self.second_fluid is not None and self.method == "sph":
             self._multiphase_sph_supported()
         elif self.second_fluid is not None:

@@ -12,6 +12,12 @@ wall neighbour, spec §4 item 2), and with σ > 0 the capillary tensor joins the
 −(1/m_a)Σ_b ((p_a I + Π_a)/Θ_a² + (p_b I + Π_b)/Θ_b²)∇_a W_ab (sph/surface_tension.py); the
 interface correction (eq. 2.7.21, sign of spec §4 item 5: repulsive) adds
 −(ε/m_a)Σ_{b fluid, other phase}(1/Θ_a² + 1/Θ_b²)∇_a W_ab.
+With the transport-velocity formulation (Adami, Hu & Adams 2013, sph.transport_velocity) the
+pressure of the pair term is p − p0, the background acceleration
+  a_b = −(p0/m_a) Σ_b (1/Θ_a² + 1/Θ_b²) ∇_a W_ab
+only moves the particles (sph/integrator.py), and the stress A = ρ u⊗(ũ − u) of the offset
+between transport and momentum velocity joins in the Hu & Adams form of Adami's ∇·A,
++(1/m_a)Σ_b (A_a/Θ_a² + A_b/Θ_b²)∇_a W_ab (A = 0 for wall particles).
 The pair force is antisymmetric, so momentum is conserved to round-off (without the correction,
 and with its symmetrised form ½(L_a + L_b)).
 """
@@ -59,6 +65,10 @@ def make_accelerations(state, grid, F, setup, flags, real, viscous: bool = True)
     av_alpha, delta = flags.artificial_viscosity, flags.density_diffusion
     correction, continuity = flags.kernel_correction, flags.continuity
     av_eps2 = 0.01 * h * h
+    transport = flags.transport_velocity
+    p_momentum = setup.p0 if transport else 0.0  # taken off p in the pair term, into a_b
+    offset = state.transport
+    n_sums = 6 if transport else 4  # force, dρ/dt, count (, a_b)
     viscous_coefficient = make_viscous_coefficient(state, setup, flags, real)
 
     @ti.func
@@ -74,7 +84,7 @@ def make_accelerations(state, grid, F, setup, flags, real, viscous: bool = True)
                 Lj = L[j]
             gp = 0.5 * (L[i] + Lj) @ grad
         uij = u[i] - u[j]
-        pair_p = p[i] * inv_ti2 + p[j] * inv_tj2
+        pair_p = (p[i] - p_momentum) * inv_ti2 + (p[j] - p_momentum) * inv_tj2
         if ti.static(av_alpha > 0):  # branch-free: only approaching pairs (u_ab·x_ab < 0)
             vr = ti.min(uij.dot(xij), 0.0)
             q = -av_alpha * 0.5 * (rho[i] + rho[j]) * c * h * vr / (r * r + av_eps2)
@@ -87,6 +97,13 @@ def make_accelerations(state, grid, F, setup, flags, real, viscous: bool = True)
         if ti.static(interface_correction):  # fluid pairs of unlike phases push apart
             unlike = carries_phase(kind[j]) and phase[j] != phase[i]
             force -= ti.select(unlike, eps_corr, 0.0) * (inv_ti2 + inv_tj2) * gp
+        if ti.static(transport):  # A_b = 0 for wall particles: their offset stays 0
+            force += (rho[i] * inv_ti2 * offset[i].dot(gp)) * u[i] \
+                + (rho[j] * inv_tj2 * offset[j].dot(gp)) * u[j]
+            # plain ∇W (Adami's a_b; the p0 taken off the pair term went with the corrected gp)
+            background = -p_momentum * (inv_ti2 + inv_tj2) * grad
+            acc[4] += background[0]
+            acc[5] += background[1]
         acc[0] += force[0]
         acc[1] += force[1]
         if ti.static(continuity):
@@ -99,9 +116,13 @@ def make_accelerations(state, grid, F, setup, flags, real, viscous: bool = True)
 
     @ti.func
     def accelerations(i):
-        """(a_a without body force, dρ_a/dt, neighbour count including a itself)."""
-        acc = ti.Vector([0.0] * 4, dt=real)
+        """(a_a without body force, dρ_a/dt, neighbour count including a itself, a_b: zero
+        without the transport-velocity formulation)."""
+        acc = ti.Vector([0.0] * n_sums, dt=real)
         grid.for_each_neighbour(i, pair, acc)
-        return ti.Vector([acc[0], acc[1]]) / m[i], acc[2], ti.cast(acc[3], ti.i32)
+        background = ti.Vector([0.0, 0.0], dt=real)
+        if ti.static(transport):
+            background = ti.Vector([acc[4], acc[5]]) / m[i]
+        return ti.Vector([acc[0], acc[1]]) / m[i], acc[2], ti.cast(acc[3], ti.i32), background
 
     return accelerations

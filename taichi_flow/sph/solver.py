@@ -6,8 +6,8 @@ correction, the pair forces and the leapfrog update (with sph.viscous_time_stepp
 RKL2 viscous stages of sph/viscous_stepping.py run as launches of their own between the other
 forces and the leapfrog). Every ``sph.reorder_interval`` steps the
 particles are permuted into cell order. Options a case does not use (continuity equation,
-δ-SPH, artificial viscosity, gradient correction, Adami wall pressure, periodic axes, gravity)
-are compile-time switches.
+δ-SPH, artificial viscosity, gradient correction, Adami wall pressure, periodic axes, gravity,
+transport velocity) are compile-time switches.
 """
 
 import math
@@ -104,7 +104,8 @@ class SPHSolver:
                                         continuity=self.continuity, tension=has_tension,
                                         shifting=s.shifting, wetting=has_wetting,
                                         wall_colour=has_tension and self.n_wall > 0,
-                                        solids=bool(case.solids))
+                                        solids=bool(case.solids),
+                                        transport=s.transport_velocity)
         self.has_wetting = has_wetting
 
         lo, hi = [], []
@@ -127,7 +128,8 @@ class SPHSolver:
         flags = SimpleNamespace(eta=s.eta, artificial_viscosity=s.artificial_viscosity,
                                 density_diffusion=s.density_diffusion,
                                 kernel_correction=s.kernel_correction,
-                                continuity=self.continuity)
+                                continuity=self.continuity,
+                                transport_velocity=s.transport_velocity)
         wall_speed = float(np.abs(layout.wall_velocity).max(initial=0.0))
         if live:
             self.controls = {c.name: c for c in gravity_controls(gravity)
@@ -146,8 +148,9 @@ class SPHSolver:
         viscous_stages = setup.viscous_stages
         accelerations = make_accelerations(st, grid, F, setup, flags, real,
                                            viscous=viscous_stages == 0)
+        transport = s.transport_velocity
         leapfrog = make_leapfrog(st, periodic, lengths, self.continuity, s.shifting,
-                                 predictor=viscous_stages == 0)
+                                 predictor=viscous_stages == 0, transport=transport)
         shifting = s.shifting
         displacement = make_shifting(st, grid, F, setup, s.shifting_coefficient,
                                      s.shifting_alpha_n, real) if shifting else None
@@ -155,6 +158,7 @@ class SPHSolver:
         summation, corrected = not self.continuity, s.kernel_correction
         kind, theta, vol, rho, p, m, a, nb, L = st.kind, st.theta, st.vol, st.rho, st.p, st.m, \
             st.a, st.neighbours, st.L
+        background_acc = st.background_acc
         drho = st.drho if self.continuity else None
         # largest |a|² of a fluid particle over the run (the force limit, eq. 2.6.5)
         self._max_acc2 = max_acc2 = ti.field(real, shape=())
@@ -223,8 +227,10 @@ class SPHSolver:
                         L[i] = correction(i)
             for i in range(n):
                 if kind[i] == FLUID:
-                    acc, rate, count = accelerations(i)
+                    acc, rate, count, background = accelerations(i)
                     a[i] = acc + acceleration()
+                    if ti.static(transport):
+                        background_acc[i] = background
                     ti.atomic_max(max_acc2[None], a[i].norm_sqr())
                     if ti.static(not summation):
                         drho[i] = rate
@@ -361,6 +367,8 @@ class SPHSolver:
                         phase=self.phase,
                         **({"wall_sigma": self.wall_sigma} if self.has_wetting else {}),
                         **({"wall_side": layout.wall_side} if case.solids else {}),
+                        **({"transport": np.zeros((n, 2))} if case.sph.transport_velocity
+                           else {}),
                         pid=np.arange(n, dtype=np.int32))
         if self.pool is not None:
             self.pool.reset(n)

@@ -5,7 +5,9 @@ velocity u^{n-1/2}, acceleration a^n, mass, number density Θ, volume 1/Θ (stor
 loops multiply instead of divide), density, pressure, density rate (continuity option only), kind
 (geometry.FLUID / walls), a stable id, the prescribed wall velocity and wall normal
 (walls), the side vector of a solid box's particle (scenes with solids), the first-order
-gradient-correction matrix L (if enabled) and the neighbour count.
+gradient-correction matrix L (if enabled) and the neighbour count; with the transport-velocity
+formulation the transport-velocity offset ũ − u of the last step (kept: the next step's stress A
+needs it) and the background acceleration a_b of the current one.
 Nothing is allocated inside the time loop; ``reorder`` permutes every field into cell order for
 memory locality.
 """
@@ -24,12 +26,14 @@ INT_FIELDS = ("kind", "pid", "neighbours", "phase")  # phase: 0 fluid, 1 second 
 class ParticleState:
     def __init__(self, capacity: int, real, correction: bool = False, continuity: bool = False,
                  tension: bool = False, shifting: bool = False, wetting: bool = False,
-                 wall_colour: bool = False, solids: bool = False):
+                 wall_colour: bool = False, solids: bool = False, transport: bool = False):
         self.capacity = capacity
         self.n = 0
         self.scalar_fields = SCALAR_FIELDS + (CONTINUITY_FIELDS if continuity else ()) + \
             (("wall_sigma",) if wetting else ())  # σ^{s,second fluid} of a wall particle
-        self.vector_fields = VECTOR_FIELDS + (("wall_side",) if solids else ())
+        self.vector_fields = VECTOR_FIELDS + (("wall_side",) if solids else ()) + \
+            (("transport",) if transport else ())  # ũ − u (sph.transport_velocity)
+        self.transport = None
         self.wall_side = None  # n_e / d of a solid-box particle (geometry.box), with solids only
         for name in self.vector_fields:
             setattr(self, name, ti.Vector.field(2, real, capacity))
@@ -44,6 +48,8 @@ class ParticleState:
         # wall particles: Shepard mean of the fluid neighbours' second-fluid fraction (colour)
         self.wall_colour = ti.field(real, capacity) if wall_colour else None
         self.shift = ti.Vector.field(2, real, capacity) if shifting else None  # δr, per step
+        # a_b of sph.transport_velocity, per step
+        self.background_acc = ti.Vector.field(2, real, capacity) if transport else None
         self._scratch = {"vector": ti.Vector.field(2, real, capacity),
                          "scalar": ti.field(real, capacity), "int": ti.field(ti.i32, capacity)}
         self._reorder = self._make_reorder()
