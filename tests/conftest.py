@@ -1,11 +1,14 @@
 """Shared helpers: small case dictionaries and a Taichi backend initialised per test."""
 
 import copy
+from pathlib import Path
 
 import pytest
 
 from taichi_flow import backend
-from taichi_flow.config import case_from_dict
+from taichi_flow.config import case_from_dict, load_case
+
+CASES = Path(__file__).resolve().parents[1] / "cases"
 
 CAVITY = {
     "name": "cavity-test", "method": "lbm",
@@ -56,3 +59,12 @@ def sph_case(*overrides, **sections):
     data = {k: (dict(v) if isinstance(v, dict) else v) for k, v in SPH_CAVITY.items()}
     data.update(sections)
     return case_from_dict(data, list(overrides))
+
+
+def sph_solver(name, sets=()):
+    """An SPHSolver (f64, CPU) of cases/<name> with --set style overrides."""
+    from taichi_flow.sph.solver import SPHSolver
+
+    case = load_case(CASES / name, list(sets))
+    backend.init(arch="cpu", precision="f64")
+    return SPHSolver(case)

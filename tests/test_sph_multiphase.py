@@ -4,22 +4,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import sph_solver
 
-from taichi_flow import backend
 from taichi_flow.config.loading import CaseError, load_case
 from taichi_flow.config.sph_params import derive_sph
 from taichi_flow.simulation import run
 
 CASES = Path(__file__).resolve().parents[1] / "cases"
 QUICK = ["output.frames=false", "output.vtk=false", "output.movie=false"]
-
-
-def _solver(name, sets):
-    from taichi_flow.sph.solver import SPHSolver
-
-    case = load_case(CASES / name, sets)
-    backend.init(arch="cpu", precision="f64")
-    return SPHSolver(case)
 
 
 def test_equal_background_pressure_sound_speeds_and_masses():
@@ -37,7 +29,7 @@ def test_equal_background_pressure_sound_speeds_and_masses():
 
 
 def test_capillary_normals_point_into_the_other_phase_and_vanish_in_the_bulk():
-    solver = _solver("static-bubble-5-2-sph.yaml", ["sph.resolution=30"])
+    solver = sph_solver("static-bubble-5-2-sph.yaml", ["sph.resolution=30"])
     solver.step(1)
     st = solver.state
     x, n = st.numpy("x"), st.numpy("normal")
@@ -63,7 +55,7 @@ def test_capillary_normals_point_into_the_other_phase_and_vanish_in_the_bulk():
 def test_flat_interface_delta_and_the_tension_pressure_floor():
     from taichi_flow.sph.kernels import lattice_interface_delta
 
-    solver = _solver("static-bubble-1-1-sph.yaml", ["sph.resolution=30"])
+    solver = sph_solver("static-bubble-1-1-sph.yaml", ["sph.resolution=30"])
     solver.step(1)
     delta = np.linalg.norm(solver.state.numpy("normal"), axis=1).max()
     flat = lattice_interface_delta("wendland_c2", 2.0)
@@ -81,7 +73,7 @@ def test_flat_interface_delta_and_the_tension_pressure_floor():
 
 
 def test_surface_tension_and_pressure_conserve_momentum():
-    solver = _solver("static-bubble-5-2-sph.yaml", ["sph.resolution=30"])
+    solver = sph_solver("static-bubble-5-2-sph.yaml", ["sph.resolution=30"])
     st = solver.state
     rng = np.random.default_rng(3)
     u0 = 1e-3 * rng.standard_normal((st.n, 2))
@@ -111,7 +103,7 @@ def test_rkl2_viscous_stages_conserve_momentum_and_follow_the_explicit_bubble():
     sets = ["sph.resolution=24", "time.t_end=0.1"]
     runs = {}
     for scheme in ("explicit", "rkl2"):  # one at a time: backend.init resets the fields
-        solver = _solver("static-bubble-1-100-sph.yaml",
+        solver = sph_solver("static-bubble-1-100-sph.yaml",
                          sets + [f"sph.viscous_time_stepping={scheme}"])
         start = shape_and_energy(solver)[0]
         solver.step(solver.total_steps)
@@ -201,11 +193,11 @@ def test_viscous_step_limit_uses_the_interface_pair_viscosity():
 
 def test_interface_correction_pushes_unlike_phases_apart_and_only_there():
     sets = ["sph.resolution=30", "surface_tension=0.0"]
-    plain = _solver("static-bubble-5-2-sph.yaml", sets)
+    plain = sph_solver("static-bubble-5-2-sph.yaml", sets)
     plain.step(1)
     a0, x, phase = plain.state.numpy("a"), plain.state.numpy("x"), plain.state.numpy("phase")
     pid0 = plain.state.numpy("pid")
-    corrected = _solver("static-bubble-5-2-sph.yaml", sets + ["sph.interface_correction=auto"])
+    corrected = sph_solver("static-bubble-5-2-sph.yaml", sets + ["sph.interface_correction=auto"])
     assert corrected.setup.interface_epsilon == pytest.approx(0.33 / corrected.setup.h)
     corrected.step(1)
     a1 = corrected.state.numpy("a")[np.argsort(corrected.state.numpy("pid"))]
@@ -225,7 +217,7 @@ def test_interface_correction_pushes_unlike_phases_apart_and_only_there():
 
 
 def test_shifting_keeps_particles_inside_the_walls_and_off_each_other():
-    solver = _solver("layered-poiseuille-sph.yaml", ["sph.shifting=true"])
+    solver = sph_solver("layered-poiseuille-sph.yaml", ["sph.shifting=true"])
     solver.step(400)
     st = solver.state
     fluid = st.numpy("kind") == 0
@@ -245,7 +237,7 @@ def test_wall_tension_follows_young_per_side():
 
     case = load_case(CASES / "contact-angle-sph.yaml", ["sph.resolution=30",
                                                          "boundaries.top.contact_angle=120"])
-    solver = _solver("contact-angle-sph.yaml", ["sph.resolution=30",
+    solver = sph_solver("contact-angle-sph.yaml", ["sph.resolution=30",
                                                 "boundaries.top.contact_angle=120"])
     layout = solver.layout
     sigma_wall = wall_contact_tension(case, layout, 1.88)

@@ -8,22 +8,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import sph_solver
 
-from taichi_flow import backend
 from taichi_flow.config.loading import CaseError, load_case
 from taichi_flow.simulation import run
 from taichi_flow.sph.kernels import kernel_gradient_factor
 
 CASES = Path(__file__).resolve().parents[1] / "cases"
+BUBBLE = "static-bubble-5-2-sph.yaml"
 BOX = ["sph.resolution=30", "surface_tension=0.0", "sph.transport_velocity=true"]
 QUICK = ["output.frames=false", "output.vtk=false", "output.movie=false"]
-
-
-def _solver(sets, name="static-bubble-5-2-sph.yaml"):
-    from taichi_flow.sph.solver import SPHSolver
-
-    backend.init(arch="cpu", precision="f64")
-    return SPHSolver(load_case(CASES / name, sets))
 
 
 def _pairs(x, solver):
@@ -47,7 +41,7 @@ def _displaced(solver, fraction=0.2):
 
 def test_transport_velocity_conserves_momentum_with_two_fluids():
     # with the kernel-gradient correction: its ½(L_a + L_b) enters the A term too
-    solver = _solver(BOX + ["sph.kernel_correction=true"])
+    solver = sph_solver(BUBBLE, BOX + ["sph.kernel_correction=true"])
     st = solver.state
     rng = np.random.default_rng(5)
     u0 = 1e-3 * rng.standard_normal((st.n, 2))
@@ -64,7 +58,7 @@ def test_transport_velocity_conserves_momentum_with_two_fluids():
 
 @pytest.mark.parametrize("stepping", ["explicit", "rkl2"])
 def test_transport_offset_is_half_a_step_of_the_background_acceleration(stepping):
-    solver = _solver(BOX + [f"sph.viscous_time_stepping={stepping}"])
+    solver = sph_solver(BUBBLE, BOX + [f"sph.viscous_time_stepping={stepping}"])
     st, dt, p0 = solver.state, solver.dt, solver.setup.p0
     solver.step(1)
     assert np.abs(st.numpy("transport")).max() < 1e-12 * solver.setup.dp / dt  # lattice: none
@@ -84,8 +78,9 @@ def test_transport_offset_is_half_a_step_of_the_background_acceleration(stepping
         return
     # p0 left the momentum equation: the velocities are those of the standard form at p0 = 0
     u_transport = st.numpy("u")[np.argsort(pid)]
-    plain = _solver(["sph.resolution=30", "surface_tension=0.0", "sph.background_pressure=0.0",
-                     f"sph.viscous_time_stepping={stepping}"])
+    plain = sph_solver(BUBBLE, ["sph.resolution=30", "surface_tension=0.0",
+                                "sph.background_pressure=0.0",
+                                f"sph.viscous_time_stepping={stepping}"])
     plain.state.load(x=x0)
     plain.step(1)
     u_plain = plain.state.numpy("u")[np.argsort(plain.state.numpy("pid"))]
@@ -97,7 +92,7 @@ def test_stress_term_is_the_divergence_of_rho_u_times_the_offset():
     # a uniform velocity U on top translates the periodic box: pressure, viscous term and a_b
     # stay, so at the second step a(U) − a(0) is the A term alone,
     # (1/m_a) Σ_b (ρ_a V_a² (o_a·∇W) + ρ_b V_b² (o_b·∇W)) U, with o = ũ − u of the first step
-    solver = _solver(BOX)
+    solver = sph_solver(BUBBLE, BOX)
     st = solver.state
     velocity = np.array([0.1 * solver.setup.c, 0.03 * solver.setup.c])
     results = []
