@@ -31,7 +31,8 @@ from .config.loading import case_to_yaml
 
 SERIES_COLUMNS = ["time", "step", "mass", "kinetic_energy", "max_speed", "mach", "steady_change"]
 SLUG_COLUMNS = ["holdup_mean", "holdup_probe", "n_light_regions", "n_taylor_bubbles", "n_slugs",
-                "slug_length_mean", "u_mixture", "u_gas", "u_liquid", "dp_over_p0", "regime"]
+                "slug_length_mean", "u_mixture", "u_gas", "u_liquid", "dp", "dp_over_p0",
+                "regime"]
 
 CAPILLARY_SERIES = ("capillary_height_gap", "capillary_height_outer",
                     "capillary_mean_height_gap", "capillary_mean_height_outer")

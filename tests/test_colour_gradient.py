@@ -569,3 +569,40 @@ def test_a_layout_repeated_along_the_pipe_stays_repeated(f64, repeat):
     assert spread < 1e-12
     short = phase_after_half_a_second(0.2, (4, 3), 1)
     np.testing.assert_allclose(short, thirds[0], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("profile", ["uniform", "parabolic"])
+def test_moments_at_t0_are_the_imposed_state(f64, profile):
+    """The stored initial populations stream into the imposed equilibrium at every fluid node
+    (periodic wrap, half-way bounce-back, specular reflection and a solid box's faces alike), so
+    the t = 0 outputs are the initial condition: ρ_r, ρ_b and u to round-off. Pulled from a
+    plain equilibrium start instead, the nodes next to a ratio-5 interface read the other
+    phase's populations and the mean u of a pipe came out 5-9 % high."""
+    from taichi_flow.geometry.regions import second_fluid_fraction
+
+    case = bubble_case(
+        second_fluid={"density": 1.0, "viscosity": 0.2274, "regions": [
+            {"shape": "circle", "centre": [0.3, 0.5], "radius": 0.2},
+            {"shape": "layer", "level": 0.85, "above": True}]},
+        solids=[{"lower": [0.6, 0.2], "upper": [0.8, 0.4]}],
+        body_force=[0.01, -0.02], initial_velocity=[0.01, 0.004], initial_profile=profile,
+        boundaries={"left": {"type": "periodic"}, "right": {"type": "periodic"},
+                    "bottom": {"type": "wall", "contact_angle": 60.0},
+                    "top": {"type": "wall", "slip": True}})
+    solver = ColourGradientSolver(case)
+    nx, ny = solver.nx, solver.ny
+    light = second_fluid_fraction(case, nx, ny, solver.units.dx)
+    shape = np.ones((nx, ny))
+    if profile == "parabolic":
+        eta = (np.arange(ny) + 0.5) / ny
+        shape = shape * (4.0 * eta * (1.0 - eta))[None, :]
+    lf = solver.lattice_fields()
+    fluid = ~solver.interior_solid
+    rho_r0, rho_b0 = solver.setup.rho0
+    red = 1.0 - light if solver.setup.red_is_fluid else light
+    for name, imposed in (("rho_r", red * rho_r0), ("rho_b", (1.0 - red) * rho_b0),
+                          ("ux", solver.units.velocity_to_lattice(0.01) * shape),
+                          ("uy", solver.units.velocity_to_lattice(0.004) * shape)):
+        np.testing.assert_allclose(lf[name][fluid], imposed[fluid], rtol=1e-12, atol=1e-15,
+                                   err_msg=name)
+    assert light[fluid].min() == 0.0 and light[fluid].max() == 1.0  # sharp interfaces tested

@@ -199,6 +199,25 @@ def test_bubble_speed_ratio_and_mass_balance():
     assert m["mass_balance_rel"] == pytest.approx(1e-3, rel=1e-6)
 
 
+def test_pressure_drop_is_the_inlet_area_mean_minus_the_outlet_area_mean():
+    """Thesis §4.4.2/§5.4: Δp = mean p over the first dp_length × D − mean p over the last, so a
+    uniform gradient G gives G (L − dp_length D), with a hydrostatic part (the same in every
+    column) and a step at the outlet's last columns kept out of the inlet mean."""
+    mon = SlugMonitor(pipe_case(periodic=False), dp_length=0.5)
+    x = (np.arange(NX) + 0.5) * DX
+    y = (np.arange(NY) + 0.5) * DX
+    gradient, p_out = 40.0, 1000.0
+    p = p_out + gradient * (LENGTH - x)[:, None] + 5.0 * 9.81 * (D - y)[None, :]
+    snap = snapshot(np.ones((NX, NY)))
+    snap["fields"]["p"], snap["reference_pressure"] = p, 2.0e4
+    row = mon.row(snap)
+    n = int(round(0.5 * D / DX))  # 10 columns at each end
+    assert row["dp"] == pytest.approx(gradient * (LENGTH - n * DX), rel=1e-12)
+    assert row["dp_over_p0"] == pytest.approx(row["dp"] / 2.0e4, rel=1e-12)
+    m = mon.metrics([])
+    assert m["dp_mean"] == pytest.approx(row["dp"], rel=1e-12)
+
+
 def test_compare_two_runs(tmp_path, capsys):
     """`taichi-flow compare`: metrics side by side and overlaid series."""
     import json

@@ -16,7 +16,11 @@ snapshots are read through analysis.particles.particle_grid).
   smaller light regions), mist (liquid as droplets);
 * bubble speed ratio: mean u_x of the light phase over the mixture velocity (area mean u_x);
 * slug frequency: peak of the periodogram of the mean-removed holdup at the probe station;
-* pressure drop over the first ``dp_length`` × D of the pipe over the absolute pressure p0.
+* pressure drop between the ends of the pipe (thesis §4.4.2, §5.4: "the pressure is averaged
+  [...] over a distance of κh inside the fluid flow [...] We then do the subtraction between the
+  inlet value and the outlet value"; §4.4.2 averages over 0.1 m × D): mean pressure over the
+  first ``dp_length`` × D minus that over the last ``dp_length`` × D, in Pa and over the
+  absolute pressure p0 (a periodic pipe has no such drop: its flow is driven by a body force).
 """
 
 from __future__ import annotations
@@ -127,17 +131,18 @@ class SlugMonitor:
         regions = self._regions(liquid)
         slugs = [n * dx for n in _runs(holdup >= self.threshold, self.periodic)]
         i_probe = min(nx - 1, int(self.probe * nx))
-        n_dp = max(1, min(nx - 1, int(round(self.dp_length * self.diameter / dx))))
+        n_dp = max(1, min(nx // 2, int(round(self.dp_length * self.diameter / dx))))
         u_mix = float(ux.mean())
         u_gas = float((gas * ux).sum() / gas.sum()) if gas.sum() > 0 else float("nan")
         u_liq = float((liquid * ux).sum() / liquid.sum()) if liquid.sum() > 0 else float("nan")
         p0 = float(snapshot.get("reference_pressure", 0.0))
+        dp = float(p[:n_dp].mean() - p[nx - n_dp:].mean())  # inlet area − outlet area
         row = {"holdup_mean": float(holdup.mean()), "holdup_probe": float(holdup[i_probe]),
                "n_light_regions": len(regions[0]), "n_taylor_bubbles": int(regions[1].sum()),
                "n_slugs": len(slugs),
                "slug_length_mean": float(np.mean(slugs)) if slugs else 0.0,
                "u_mixture": u_mix, "u_gas": u_gas, "u_liquid": u_liq,
-               "dp_over_p0": float((p[0].mean() - p[n_dp].mean()) / p0) if p0 else None,
+               "dp": dp, "dp_over_p0": dp / p0 if p0 else None,
                "regime": self.regime(liquid, regions)}
         self.sample(snapshot)
         self.rows.append(row)
@@ -194,6 +199,7 @@ class SlugMonitor:
         final = self.rows[-1]
         ratio = [r["u_gas"] / r["u_mixture"] for r in tail if r["u_mixture"]]
         dp = [r["dp_over_p0"] for r in tail if r["dp_over_p0"] is not None]
+        dp_pa = [r["dp"] for r in tail if r.get("dp") is not None]
         balance = None
         if len(history) > 1 and "mass_in" in history[-1]:
             # open pipe: change of the total mass against what crossed the inlet and outlet
@@ -216,6 +222,7 @@ class SlugMonitor:
                 "slug_frequency_hz": self.dominant_frequency(),
                 "slug_passage_hz": self.passage_rate(),
                 "slug_length_mean": float(np.mean([r["slug_length_mean"] for r in tail])),
+                "dp_mean": float(np.mean(dp_pa)) if dp_pa else None,
                 "dp_over_p0_mean": float(np.mean(dp)) if dp else None,
                 "mass_balance_rel": balance}
 

@@ -392,7 +392,8 @@ class Slugs(Strict):
 
     slug_threshold: float = Field(0.9, gt=0.5, le=1.0, description="holdup of a slug column")
     probe: float = Field(0.5, ge=0, le=1, description="probe station x / L")
-    dp_length: float = Field(1.0, gt=0, description="Δp over the first dp_length × D")
+    dp_length: float = Field(1.0, gt=0, description=(
+        "Δp = mean p over the first dp_length × D − mean p over the last dp_length × D"))
     sample_interval: float | None = Field(None, gt=0, description=(
         "s between holdup samples (time series, periodogram, space-time diagram); default "
         "D / (10 reference.velocity)"))

@@ -419,6 +419,29 @@ class ColourGradientSolver:
             return x, y
 
         @ti.func
+        def source_slot(i: ti.template(), x, y):
+            """The stored slot (direction, node) that ``pull`` reads for population i of fluid
+            node (x, y); each slot feeds at most one population. ``pull`` inlines the same rule
+            with static directions (3 % faster than loading through this slot, measured on the
+            546 × 91 pipe); test_moments_at_t0_are_the_imposed_state holds the two together."""
+            j = i
+            sx, sy = wrap(x - EX[i], y - EY[i])
+            if ti.static(i != 0):
+                kind = solid[sx, sy]
+                if kind != 0:
+                    j, sx, sy = OPP[i], x, y
+                    if ti.static(has_slip and EX[i] != 0 and EY[i] != 0):
+                        if kind == 2:  # mirror the normal (y) component
+                            ax, ay = wrap(x - EX[i], y)
+                            if solid[ax, ay] == 0:
+                                j, sx, sy = _index((EX[i], -EY[i])), ax, ay
+                        elif kind == 3:  # mirror the normal (x) component
+                            ax, ay = wrap(x, y - EY[i])
+                            if solid[ax, ay] == 0:
+                                j, sx, sy = _index((-EX[i], EY[i])), ax, ay
+            return j, sx, sy
+
+        @ti.func
         def pull(src: ti.template(), x, y):
             """Post-streaming populations of fluid node (x, y): half-way bounce-back at no-slip
             walls, specular reflection at free-slip walls (mask 2: horizontal, 3: vertical)."""
@@ -671,12 +694,28 @@ class ColourGradientSolver:
         @ti.kernel
         def initialise(dst_r: ti.template(), dst_b: ti.template(), rr: ti.types.ndarray(),
                        rb: ti.types.ndarray(), ux: ti.types.ndarray(), uy: ti.types.ndarray()):
+            """Stored populations whose streaming gives every fluid node the equilibrium of its
+            initial ρ_r, ρ_b and u (each ``source_slot`` holds the population it streams into,
+            at u − g/2 so that the Guo-shifted moments are u), so that the t = 0 moments and the
+            first collision see the imposed state; slots no node reads keep their node's own."""
             for x, y in ti.ndrange(nx, ny):
                 for i in ti.static(range(9)):
                     dst_r[i, x + 1, y + 1] = colour.equilibrium_i(i, rr[x, y], alpha_r, ux[x, y],
                                                                   uy[x, y], hermite)
                     dst_b[i, x + 1, y + 1] = colour.equilibrium_i(i, rb[x, y], alpha_b, ux[x, y],
                                                                   uy[x, y], hermite)
+            for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
+                if solid[x, y] == 0:
+                    u, v = ux[x - 1, y - 1], uy[x - 1, y - 1]
+                    if ti.static(has_gravity):
+                        g = acceleration()
+                        u, v = u - 0.5 * g[0], v - 0.5 * g[1]
+                    for i in ti.static(range(9)):
+                        j, sx, sy = source_slot(i, x, y)
+                        dst_r[j, sx, sy] = colour.equilibrium_i(i, rr[x - 1, y - 1], alpha_r, u,
+                                                                v, hermite)
+                        dst_b[j, sx, sy] = colour.equilibrium_i(i, rb[x - 1, y - 1], alpha_b, u,
+                                                                v, hermite)
 
         self._moments, self._collide = moments, collide
         self.solid.from_numpy(mask)
