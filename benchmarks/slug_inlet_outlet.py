@@ -3,8 +3,10 @@
 Runs cases/slug-inlet-outlet-re<Re>-<method>.yaml (or, with --runs, reads finished run
 directories), prints and writes benchmarks/results/slug-inlet-outlet<suffix>.md/.json: the
 detected regime, light regions, slugs, the periodogram's dominant frequency and the counted slug
-passages at the outlet, mean slug length, Δp/p0 over the first 0.1 m, bubble/mixture speed, mass
-balance, wall time and throughput, next to the thesis' values (spec seed-cases §8).
+passages at the outlet, mean slug length, the pressure drop (inlet-area mean − outlet-area mean over
+0.1 m × D each, thesis §4.4.2/§5.4) in Pa and over p0, with p0 (LBM ρ0 c_s², set by u_lattice;
+SPH the background pressure), bubble/mixture speed, mass balance, wall time and throughput, next
+to the thesis' values (spec seed-cases §8).
 
     python benchmarks/slug_inlet_outlet.py [--re 125 312] [--method lbm sph] [--out DIR]
                                            [--set key=value ...] [--suffix=-x]
@@ -30,7 +32,7 @@ THESIS = {("lbm", 125): "slugs; Δp ≈ 0.01 p0", ("sph", 125): "slugs; Δp ≈ 
           ("lbm", 312): "slugs, ≈ 1.52 Hz; Δp ≈ 0.003 p0",
           ("sph", 312): "slugs, ≈ 3.22 Hz; Δp ≈ 0.003 p0"}
 KEYS = ("regime", "n_light_regions", "n_slugs", "slug_frequency_hz", "slug_passage_hz",
-        "slug_length_mean", "dp_over_p0_mean", "bubble_speed_ratio", "mass_balance_rel")
+        "slug_length_mean", "dp_mean", "dp_over_p0_mean", "bubble_speed_ratio", "mass_balance_rel")
 
 
 def row(summary: dict, status: str) -> dict:
@@ -40,7 +42,8 @@ def row(summary: dict, status: str) -> dict:
     speed = summary.get("mlups") if method == "lbm" else \
         (summary.get("particle_steps_per_s") or 0) / 1e6
     return {"case": summary["case"], "method": method, "re": re, "status": status,
-            **{k: m.get(k) for k in KEYS}, "t": summary["simulated_time_s"],
+            **{k: m.get(k) for k in KEYS}, "p0": summary.get(method, {}).get("p0"),
+            "t": summary["simulated_time_s"],
             "steps": summary["steps"], "wall_s": summary["wall_time_s"], "speed": speed,
             "thesis": THESIS[(method, re)]}
 
@@ -69,7 +72,8 @@ def main() -> None:
     for r in rows:
         print(f"{r['case']}: {r['status'][:60]}, regime {r['regime']}, slugs {r['n_slugs']}, "
               f"f {fmt(r['slug_frequency_hz'])} Hz (passages {fmt(r['slug_passage_hz'])} Hz), "
-              f"Δp/p0 {fmt(r['dp_over_p0_mean'])}, wall {r['wall_s']:.0f} s "
+              f"Δp {fmt(r['dp_mean'])} Pa = {fmt(r['dp_over_p0_mean'])} p0, "
+              f"wall {r['wall_s']:.0f} s "
               f"(thesis: {r['thesis']})", flush=True)
     write(rows, args)
 
@@ -85,16 +89,20 @@ def write(rows, args) -> None:
              "- detected by taichi_flow/analysis/slugs.py: slug = a cross-section ≥ "
              "slug_threshold liquid; frequency = periodogram peak of the outlet holdup, passages "
              "= rises of the outlet holdup through the threshold per second; both, and the "
-             "averages, from analysis.slugs.statistics_from on; Δp over the first 0.1 m × D.",
+             "averages, from analysis.slugs.statistics_from on; Δp = mean p over the first "
+             "0.1 m × D − mean p over the last 0.1 m × D (the thesis' inlet value − outlet "
+             "value).",
              "",
              "| case | status | regime | light regions | slugs | f peak [Hz] | passages [Hz] "
-             "| slug length [m] | Δp/p0 | U_gas/U_mix | mass balance | t [s] | steps | wall [s] "
-             "| MLUPS or M p-steps/s | thesis |", "|" + "---|" * 16]
+             "| slug length [m] | Δp [Pa] | p0 [Pa] | Δp/p0 | U_gas/U_mix | mass balance "
+             "| t [s] | steps | wall [s] "
+             "| MLUPS or M p-steps/s | thesis |", "|" + "---|" * 18]
     for r in rows:
         lines.append(f"| {r['case']} | {r['status'][:60]} | {fmt(r['regime'])} | "
                      f"{fmt(r['n_light_regions'])} | {fmt(r['n_slugs'])} | "
                      f"{fmt(r['slug_frequency_hz'])} | {fmt(r['slug_passage_hz'])} | "
-                     f"{fmt(r['slug_length_mean'])} | {fmt(r['dp_over_p0_mean'])} | "
+                     f"{fmt(r['slug_length_mean'])} | {fmt(r['dp_mean'])} | {fmt(r['p0'])} | "
+                     f"{fmt(r['dp_over_p0_mean'])} | "
                      f"{fmt(r['bubble_speed_ratio'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['wall_s']:.0f} | "
                      f"{fmt(r['speed'], '.3g')} | {r['thesis']} |")

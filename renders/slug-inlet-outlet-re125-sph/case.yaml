@@ -20,6 +20,7 @@ second_fluid:
     count: null
     seed: 0
     gap: 0.2
+    repeat: 1
     centre: null
     radius: null
     lower: null
@@ -114,12 +115,14 @@ sph:
   shifting: true
   shifting_coefficient: 2.0
   shifting_alpha_n: 0.1
+  transport_velocity: false
   interface_correction: null
   capillary_sound_speed: with_density_variation
   background_pressure: 1.0
   tension_pressure_floor: 2.5
   clamp_negative_pressure: false
   eta: 0.01
+  viscous_time_stepping: explicit
   kernel_correction: false
   artificial_viscosity: 0.0
   density_diffusion: 0.0
@@ -142,6 +145,7 @@ output:
   streamlines: false
   fps: 12
   renderer: matplotlib
+  checkpoint_interval: null
 analysis:
   ghia: null
   average_last: 0.0

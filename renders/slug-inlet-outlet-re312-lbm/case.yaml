@@ -4,7 +4,7 @@ method: lbm
 backend:
   arch: auto
   precision: f64
-  threads: null
+  threads: 1
 domain:
   size:
   - 10.0
@@ -20,6 +20,7 @@ second_fluid:
     count: null
     seed: 0
     gap: 0.2
+    repeat: 1
     centre: null
     radius: null
     lower: null
@@ -55,6 +56,7 @@ boundaries:
       - 4.0
       modes: 64
       seed: 0
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   right:
@@ -65,6 +67,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: block
     contact_angle: null
   bottom:
@@ -75,6 +78,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   top:
@@ -85,6 +89,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
 initial_velocity:
@@ -129,6 +134,7 @@ output:
   streamlines: false
   fps: 12
   renderer: matplotlib
+  checkpoint_interval: null
 analysis:
   ghia: null
   average_last: 0.0

@@ -4,7 +4,7 @@ method: sph
 backend:
   arch: auto
   precision: f64
-  threads: null
+  threads: 1
 domain:
   size:
   - 10.0
@@ -20,6 +20,7 @@ second_fluid:
     count: null
     seed: 0
     gap: 0.2
+    repeat: 1
     centre: null
     radius: null
     lower: null
@@ -55,6 +56,7 @@ boundaries:
       - 4.0
       modes: 64
       seed: 0
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   right:
@@ -65,6 +67,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: block
     contact_angle: null
   bottom:
@@ -75,6 +78,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   top:
@@ -85,6 +89,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
 initial_velocity:
@@ -110,11 +115,14 @@ sph:
   shifting: true
   shifting_coefficient: 2.0
   shifting_alpha_n: 0.1
+  transport_velocity: false
   interface_correction: null
   capillary_sound_speed: with_density_variation
   background_pressure: 1.0
+  tension_pressure_floor: 2.5
   clamp_negative_pressure: false
   eta: 0.01
+  viscous_time_stepping: explicit
   kernel_correction: false
   artificial_viscosity: 0.0
   density_diffusion: 0.0
@@ -122,6 +130,7 @@ sph:
   wall_layers: null
   settling_time: 0.0
   buffer_capacity: 0.5
+  inlet_row_shear: false
   cells_per_support: 2
   reorder_interval: 25
   check_interval: 200
@@ -136,6 +145,7 @@ output:
   streamlines: false
   fps: 12
   renderer: matplotlib
+  checkpoint_interval: null
 analysis:
   ghia: null
   average_last: 0.0

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 PLOTTED = ("holdup_probe", "holdup_mean", "u_gas", "u_liquid", "u_mixture", "n_light_regions",
-           "dp_over_p0", "kinetic_energy", "max_speed", "front_x", "bubble_tip", "spike_tip")
+           "dp", "kinetic_energy", "max_speed", "front_x", "bubble_tip", "spike_tip")
 RUN_KEYS = ("case", "method", "status", "precision", "threads", "steps", "simulated_time_s",
             "wall_time_s", "mlups", "particle_steps_per_s")
 

@@ -943,6 +943,7 @@ class ColourGradientSolver:
                 "heavy": "fluid" if s.red_is_fluid else "second_fluid",
                 "alpha": list(s.alpha), "cs2": list(s.cs2), "tau": list(s.tau),
                 "sigma_lattice": s.sigma, "beta": s.beta,
+                "p0": s.pressure0 * self.units.rho0 * self.units.velocity_scale**2,
                 "gravity_lattice": list(s.gravity),
                 "periodic": list(self.periodic),
                 "walls": [side for side in SIDES
