@@ -21,6 +21,7 @@ second_fluid:
     count: 12
     seed: 1
     gap: 0.1
+    repeat: 1
     centre: null
     radius: 0.02
     lower: null
@@ -34,6 +35,7 @@ second_fluid:
     count: 9
     seed: 2
     gap: 0.3
+    repeat: 1
     centre: null
     radius: 0.006667
     lower: null
@@ -135,6 +137,7 @@ output:
   streamlines: false
   fps: 15
   renderer: matplotlib
+  checkpoint_interval: null
 analysis:
   ghia: null
   average_last: 0.0
