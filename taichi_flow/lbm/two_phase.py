@@ -855,11 +855,15 @@ class ColourGradientSolver:
             red = np.where(self.interior_solid, np.nan, a / (a + b))
         return red if self.setup.red_is_fluid else 1.0 - red
 
+    @property
+    def pressure_scale(self) -> float:
+        """Pa per lattice pressure unit (ρ0 (Δx/Δt)²)."""
+        return self.units.rho0 * self.units.velocity_scale**2
+
     def snapshot(self) -> dict:
         """Grid snapshot in SI units: ρ, gauge p, u and ``phase`` = volume fraction of fluid."""
         lf = self.lattice_fields()
-        u = self.units
-        scale = u.rho0 * u.velocity_scale**2
+        u, scale = self.units, self.pressure_scale
         vel = np.stack([lf["ux"], lf["uy"]], axis=-1) * u.velocity_scale
         return {"kind": "grid", "time": self.time, "step": self.steps,
                 "origin": (0.5 * u.dx, 0.5 * u.dx), "spacing": (u.dx, u.dx),
@@ -943,7 +947,7 @@ class ColourGradientSolver:
                 "heavy": "fluid" if s.red_is_fluid else "second_fluid",
                 "alpha": list(s.alpha), "cs2": list(s.cs2), "tau": list(s.tau),
                 "sigma_lattice": s.sigma, "beta": s.beta,
-                "p0": s.pressure0 * self.units.rho0 * self.units.velocity_scale**2,
+                "p0": s.pressure0 * self.pressure_scale,
                 "gravity_lattice": list(s.gravity),
                 "periodic": list(self.periodic),
                 "walls": [side for side in SIDES
