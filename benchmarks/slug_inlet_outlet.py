@@ -23,6 +23,7 @@ from pathlib import Path
 
 from slug_periodic import fmt, run_case, save
 
+from taichi_flow.analysis.compare import speed_context
 from taichi_flow.config import load_case
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -45,6 +46,7 @@ def row(summary: dict, status: str) -> dict:
             **{k: m.get(k) for k in KEYS}, "p0": summary.get(method, {}).get("p0"),
             "t": summary["simulated_time_s"],
             "steps": summary["steps"], "wall_s": summary["wall_time_s"], "speed": speed,
+            "speed_context": speed_context(summary),
             "thesis": THESIS[(method, re)]}
 
 
@@ -96,7 +98,8 @@ def write(rows, args) -> None:
              "| case | status | regime | light regions | slugs | f peak [Hz] | passages [Hz] "
              "| slug length [m] | Δp [Pa] | p0 [Pa] | Δp/p0 | U_gas/U_mix | mass balance "
              "| t [s] | steps | wall [s] "
-             "| MLUPS or M p-steps/s | thesis |", "|" + "---|" * 18]
+             "| MLUPS or M p-steps/s | roofline share or neighbours | thesis |",
+             "|" + "---|" * 19]
     for r in rows:
         lines.append(f"| {r['case']} | {r['status'][:60]} | {fmt(r['regime'])} | "
                      f"{fmt(r['n_light_regions'])} | {fmt(r['n_slugs'])} | "
@@ -105,7 +108,7 @@ def write(rows, args) -> None:
                      f"{fmt(r['dp_over_p0_mean'])} | "
                      f"{fmt(r['bubble_speed_ratio'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['wall_s']:.0f} | "
-                     f"{fmt(r['speed'], '.3g')} | {r['thesis']} |")
+                     f"{fmt(r['speed'], '.3g')} | {r['speed_context']} | {r['thesis']} |")
     save(RESULTS / f"slug-inlet-outlet{args.suffix}", lines, rows)
 
 

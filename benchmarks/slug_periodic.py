@@ -20,6 +20,7 @@ import re
 import time
 from pathlib import Path
 
+from taichi_flow.analysis.compare import speed_context
 from taichi_flow.config import load_case
 from taichi_flow.simulation import InstabilityError, run
 
@@ -74,7 +75,7 @@ def row(s: dict, status: str, reynolds: int) -> dict:
             "slug_length_mean": m.get("slug_length_mean"),
             "mass_balance_rel": m.get("mass_balance_rel"),
             "t": s["simulated_time_s"], "steps": s["steps"], "wall_s": s["wall_time_s"],
-            "speed": speed,
+            "speed": speed, "speed_context": speed_context(s),
             "nodes": s.get("lbm", {}).get("nx", 0) * s.get("lbm", {}).get("ny", 0),
             "tau": s.get("lbm", {}).get("tau"), "thesis": THESIS.get(reynolds)}
 
@@ -105,7 +106,7 @@ def write(rows, args) -> None:
              "U_gas/U_mix = mean u_x of the gas over the area-mean u_x (thesis ≈ 1.3).", "",
              f"| Re | status | regime | light regions | U_gas/U_mix | U_gas/U_liq | slug f [Hz] "
              f"| slug length [m] | mass balance | t [s] | steps | nodes | wall [s] | {unit} "
-             "| τ (liquid, gas) | thesis |", "|" + "---|" * 16]
+             "| roofline share or neighbours | τ (liquid, gas) | thesis |", "|" + "---|" * 17]
     for r in rows:
         tau = ", ".join(f"{t:.4g}" for t in r["tau"]) if r["tau"] else "—"
         lines.append(f"| {r['re']} | {r['status'][:60]} | {fmt(r['regime'])} | "
@@ -113,7 +114,8 @@ def write(rows, args) -> None:
                      f"{fmt(r['gas_over_liquid_speed'])} | {fmt(r['slug_frequency_hz'])} | "
                      f"{fmt(r['slug_length_mean'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['nodes']} | {r['wall_s']:.0f} | "
-                     f"{fmt(r['speed'], '.3g')} | {tau} | {r['thesis']} |")
+                     f"{fmt(r['speed'], '.3g')} | {r['speed_context']} | {tau} | "
+                     f"{r['thesis']} |")
     save(RESULTS / f"slug-periodic-{args.method}{args.suffix}", lines, rows)
 
 

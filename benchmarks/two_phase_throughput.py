@@ -1,10 +1,11 @@
 """Two-phase (colour-gradient) LBM throughput against its own memory roofline, same process.
 
-Per precision (one process each): the copy bandwidth of this machine (median over repeats of a
-9 x N x N population-field copy, read + write), then the two-phase solver on an N² periodic box
-with a bubble (surface tension on, Galilean correction on), median MLUPS over repeats. The
-roofline counts the minimum traffic of one node update: both population sets read and written
-(2 x 2 x 9 values) plus the colour field written and read once (2 values), 38 values per node.
+Per precision (one process each): the two-phase solver on an N² periodic box with a bubble
+(surface tension on, Galilean correction on), median MLUPS over repeats, then the copy bandwidth
+that every case run measures too (taichi_flow/lbm/roofline.py: read + write over as many bytes
+as the populations hold, in their streaming layout, median over repeats). The roofline counts
+the minimum traffic of one node update: both population sets read and written (2 x 2 x 9
+values) plus the colour field written and read once (2 values), 38 values per node.
 Single-phase scenes never reach this solver (no second fluid: the single-phase LBMSolver runs,
 see benchmarks/lbm_throughput.py).
 
@@ -22,39 +23,21 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "two_phase_throughput.md"
-VALUES_PER_NODE = 38
 
 
 def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
     import taichi as ti
-    from lbm_throughput import make_copies  # same folder: the copy kernels of the LBM roofline
 
     from taichi_flow import backend
     from taichi_flow.config import case_from_dict
+    from taichi_flow.lbm import roofline
     from taichi_flow.lbm.two_phase import ColourGradientSolver
 
     info = backend.init(arch="cpu", precision=precision)
-    real = backend.real()
-    nbytes = np.dtype(backend.numpy_real()).itemsize
     rows = []
     for n in sizes:
-        a = ti.field(real, shape=(9, n + 1, n + 64 // nbytes))
-        b = ti.field(real, shape=(9, n + 1, n + 64 // nbytes))
-
-        copy = make_copies(n)["x_y_q"]  # the layout the solvers stream in
-        copy(a, b)
-        ti.sync()
-        bw = []
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            for _ in range(5):
-                copy(a, b)
-            ti.sync()
-            bw.append(5 * 2 * 9 * n * n * nbytes / (time.perf_counter() - t0) / 1e9)
         case = case_from_dict({
             "name": "throughput", "method": "lbm", "backend": {"precision": precision},
             "domain": {"size": [1.0, 1.0]}, "fluid": {"density": 5.0, "viscosity": 0.0909},
@@ -74,16 +57,20 @@ def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
             solver.step(steps)
             ti.sync()
             mlups.append(steps * n * n / (time.perf_counter() - t0) / 1e6)
-        bw_med, ml_med = statistics.median(bw), statistics.median(mlups)
-        roof = bw_med * 1e9 / (VALUES_PER_NODE * nbytes) / 1e6
-        cache = "fits in LLC" if 2 * 2 * 9 * n * n * nbytes < 32 * 2**20 else "exceeds LLC"
-        rows.append({"precision": precision, "n": n, "bandwidth_gb_s": bw_med,
-                     "mlups": ml_med, "roofline_mlups": roof, "fraction": ml_med / roof,
+        ml_med = statistics.median(mlups)
+        roof = roofline.measure(solver, ml_med)  # the copy every case run measures too
+        fits = roof["populations_fit_in_cache"]
+        cache = {True: "fits in LLC", False: "exceeds LLC", None: "LLC unknown"}[fits]
+        rows.append({"precision": precision, "n": n,
+                     "bandwidth_gb_s": roof["copy_bandwidth_gb_s"], "mlups": ml_med,
+                     "roofline_mlups": roof["roofline_mlups"], "fraction": roof["share"],
                      "cache": cache, "threads": info.threads or os.cpu_count(),
-                     "mlups_spread": [min(mlups), max(mlups)]})
-        print(f"{precision} {n}²: copy {bw_med:.1f} GB/s, two-phase {ml_med:.2f} MLUPS "
-              f"(spread {min(mlups):.2f}–{max(mlups):.2f}), roofline {roof:.1f} MLUPS, "
-              f"{100 * ml_med / roof:.1f} % ({cache})", flush=True)
+                     "mlups_spread": [min(mlups), max(mlups)],
+                     "values": roof["values_per_node"]})
+        print(f"{precision} {n}²: copy {roof['copy_bandwidth_gb_s']:.1f} GB/s, two-phase "
+              f"{ml_med:.2f} MLUPS (spread {min(mlups):.2f}–{max(mlups):.2f}), roofline "
+              f"{roof['roofline_mlups']:.1f} MLUPS, {100 * roof['share']:.1f} % ({cache})",
+              flush=True)
     return rows
 
 
@@ -112,7 +99,7 @@ def main() -> None:
              f"{platform.processor() or platform.machine()}, command "
              "`python benchmarks/two_phase_throughput.py --sizes "
              f"{' '.join(map(str, args.sizes))} --precisions {' '.join(args.precisions)}`",
-             f"- roofline = copy bandwidth / ({VALUES_PER_NODE} values × bytes per value): both "
+             f"- roofline = copy bandwidth / ({rows[0]['values']} values × bytes per value): both "
              "population sets read and written plus the colour field; medians of "
              f"{args.repeats} repeats, bandwidth measured in the same process.", "",
              "| precision | N² | cache | copy GB/s | MLUPS | roofline MLUPS | share | threads |",

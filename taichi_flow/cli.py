@@ -74,14 +74,24 @@ def _run(args) -> int:
     metrics = ", ".join(f"{k} = {v:.4g}" for k, v in s["metrics"].items()
                         if isinstance(v, int | float))
     print(f"{case.name}: {s['status']} after {s['steps']} steps (t = {s['simulated_time_s']:.4g} s)"
-          f" in {s['wall_time_s']:.1f} s wall, " + (
-              f"{s['mlups']:.1f} MLUPS" if "mlups" in s else
-              f"{s['particle_steps_per_s']:.3g} particle-steps/s") + f" on {s['arch']} "
+          f" in {s['wall_time_s']:.1f} s wall, {_speed(s)} on {s['arch']} "
           f"{s['precision']}" + (f"; {metrics}" if metrics else ""))
     if s["diagnosis"]:
         print(s["diagnosis"])
     print(f"outputs in {result.directory}")
     return 130 if s["status"] == "interrupted" else 0
+
+
+def _speed(summary: dict) -> str:
+    """MLUPS with its share of the run's own copy-bandwidth roofline, or particle-steps/s."""
+    if "mlups" not in summary:
+        rate = summary["particle_steps_per_s"]
+        return f"{rate:.3g} particle-steps/s" if rate else "no timed steps"
+    mlups, roof = summary["mlups"], summary["roofline"]
+    if not mlups:
+        return "no timed steps"
+    return (f"{mlups:.1f} MLUPS = {100 * roof['share']:.0f} % of the {roof['roofline_mlups']:.0f}"
+            f" MLUPS roofline ({roof['copy_bandwidth_gb_s']:.1f} GB/s copy)")
 
 
 def _view(args) -> int:

@@ -28,6 +28,7 @@ from .analysis.particles import buffer_check_errors, shepard_sample
 from .analysis.references import layered_poiseuille_velocity, martin_moyce, poiseuille_velocity
 from .analysis.slugs import SlugMonitor
 from .config.loading import case_to_yaml
+from .lbm import roofline
 
 SERIES_COLUMNS = ["time", "step", "mass", "kinetic_energy", "max_speed", "mach", "steady_change"]
 SLUG_COLUMNS = ["holdup_mean", "holdup_probe", "n_light_regions", "n_taylor_bubbles", "n_slugs",
@@ -602,8 +603,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         timed_steps, timed_s = segment_first_call
     rate = timed_steps * solver.work_per_step / timed_s if timed_s > 0 else None
     if case.method == "lbm":
-        work = {"node_updates": solver.steps * solver.work_per_step,
-                "mlups": rate / 1e6 if rate else None}
+        mlups = rate / 1e6 if rate else None
+        work = {"node_updates": solver.steps * solver.work_per_step, "mlups": mlups,
+                "roofline": roofline.measure(solver, mlups)}
     else:
         work = {"particle_steps": solver.steps * solver.work_per_step,
                 "particle_steps_per_s": rate}

@@ -6,6 +6,7 @@ import os
 import signal
 import xml.etree.ElementTree as ET
 
+import pytest
 import yaml
 from conftest import cavity_dict
 
@@ -29,6 +30,9 @@ def test_run_writes_every_output(tmp_path, capsys):
     assert summary["arch"] == "x64" and summary["precision"] == "f64"
     assert summary["steps"] == 160 and summary["node_updates"] == 160 * 16 * 16
     assert summary["mlups"] > 0
+    roof = summary["roofline"]  # measured in the same run: MLUPS over the copy-bandwidth ceiling
+    assert roof["values_per_node"] == 18
+    assert roof["share"] == pytest.approx(summary["mlups"] / roof["roofline_mlups"])
     assert set(summary["metrics"]) >= {"ghia_l2_u", "ghia_l2_v"}
     assert 0 < summary["metrics"]["ghia_l2_u"] < 1
     rows = list(csv.DictReader((out / "series.csv").open()))

@@ -17,6 +17,7 @@ PLOTTED = ("holdup_probe", "holdup_mean", "u_gas", "u_liquid", "u_mixture", "n_l
            "dp", "kinetic_energy", "max_speed", "front_x", "bubble_tip", "spike_tip")
 RUN_KEYS = ("case", "method", "status", "precision", "threads", "steps", "simulated_time_s",
             "wall_time_s", "mlups", "particle_steps_per_s")
+ROOFLINE_KEYS = ("share", "roofline_mlups", "copy_bandwidth_gb_s")
 
 
 def load_run(directory: Path) -> tuple[dict, dict[str, np.ndarray]]:
@@ -39,6 +40,16 @@ def load_run(directory: Path) -> tuple[dict, dict[str, np.ndarray]]:
     return summary, series
 
 
+def speed_context(summary: dict) -> str:
+    """What a run's speed figure is measured against: the share of its copy-bandwidth roofline
+    (lattice runs, summary ``roofline``) or the mean neighbour count (particle runs)."""
+    roof = summary.get("roofline")
+    if roof and roof.get("share") is not None:
+        return f"{100 * roof['share']:.0f} % of {roof['roofline_mlups']:.0f} MLUPS"
+    neighbours = (summary.get("metrics") or {}).get("mean_neighbours")
+    return f"{neighbours:.1f} neighbours" if neighbours is not None else "—"
+
+
 def _fmt(v) -> str:
     if isinstance(v, float):
         return f"{v:.4g}"
@@ -57,6 +68,10 @@ def compare(run_a: Path, run_b: Path, out: Path) -> Path:
     for key in RUN_KEYS:
         if key in sa or key in sb:
             lines.append(f"| {key} | {_fmt(sa.get(key))} | {_fmt(sb.get(key))} |")
+    for key in ROOFLINE_KEYS:  # lattice runs: MLUPS against their own copy-bandwidth ceiling
+        a, b = ((s.get("roofline") or {}).get(key) for s in (sa, sb))
+        if a is not None or b is not None:
+            lines.append(f"| roofline.{key} | {_fmt(a)} | {_fmt(b)} |")
     ma, mb = sa.get("metrics") or {}, sb.get("metrics") or {}
     for key in sorted(set(ma) | set(mb)):
         va, vb = ma.get(key), mb.get(key)

@@ -283,6 +283,13 @@ class LBMSolver:
     def work_per_step(self) -> int:
         return self.nx * self.ny
 
+    values_per_node = 18  # least traffic of a node update: 9 populations read, 9 written
+    population_sets = 2  # pull from one set into the other
+
+    @property
+    def population_shape(self) -> tuple[int, int, int]:
+        return self.f[0].shape
+
     def snapshot(self) -> dict:
         """Grid snapshot in SI units (taichi_flow.output contract); nodes at (i + ½)Δx."""
         lf = self.lattice_fields()

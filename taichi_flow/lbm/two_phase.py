@@ -846,6 +846,15 @@ class ColourGradientSolver:
     def work_per_step(self) -> int:
         return self.nx * self.ny
 
+    # Least traffic of a node update: both colours' 9 populations read and written, the colour
+    # field written and read back once (2 x 2 x 9 + 2); two colours x two (pull) slots.
+    values_per_node = 38
+    population_sets = 4
+
+    @property
+    def population_shape(self) -> tuple[int, int, int]:
+        return self.f[0][0].shape
+
     def fluid_fraction(self) -> np.ndarray:
         """Volume fraction of the case's ``fluid`` per node (1 there, 0 in ``second_fluid``)."""
         lf = self.lattice_fields()
