@@ -83,10 +83,13 @@ def _run(args) -> int:
 
 
 def _speed(summary: dict) -> str:
-    """MLUPS with its share of the run's own copy-bandwidth roofline, or particle-steps/s."""
+    """MLUPS with its share of the run's own copy-bandwidth roofline, or particle-steps/s with
+    the mean neighbour count."""
     if "mlups" not in summary:
         rate = summary["particle_steps_per_s"]
-        return f"{rate:.3g} particle-steps/s" if rate else "no timed steps"
+        neighbours = summary["metrics"].get("mean_neighbours")
+        return (f"{rate:.3g} particle-steps/s" if rate else "no timed steps") + (
+            f" ({neighbours:.1f} neighbours)" if neighbours else "")
     mlups, roof = summary["mlups"], summary["roofline"]
     if not mlups:
         return "no timed steps"
