@@ -83,18 +83,15 @@ def _run(args) -> int:
 
 
 def _speed(summary: dict) -> str:
-    """MLUPS with its share of the run's own copy-bandwidth roofline, or particle-steps/s with
-    the mean neighbour count."""
-    if "mlups" not in summary:
-        rate = summary["particle_steps_per_s"]
-        neighbours = summary["metrics"].get("mean_neighbours")
-        return (f"{rate:.3g} particle-steps/s" if rate else "no timed steps") + (
-            f" ({neighbours:.1f} neighbours)" if neighbours else "")
-    mlups, roof = summary["mlups"], summary["roofline"]
-    if not mlups:
+    """MLUPS or particle-steps/s, with what it is measured against (analysis.compare)."""
+    from .analysis.compare import speed_context
+
+    rate = summary.get("mlups", summary.get("particle_steps_per_s"))
+    if not rate:
         return "no timed steps"
-    return (f"{mlups:.1f} MLUPS = {100 * roof['share']:.0f} % of the {roof['roofline_mlups']:.0f}"
-            f" MLUPS roofline ({roof['copy_bandwidth_gb_s']:.1f} GB/s copy)")
+    figure = f"{rate:.1f} MLUPS" if "mlups" in summary else f"{rate:.3g} particle-steps/s"
+    context = speed_context(summary)
+    return figure + (f" ({context})" if context != "—" else "")
 
 
 def _view(args) -> int:

@@ -128,6 +128,20 @@ def case_metrics(case, snapshot: dict, history: list[dict] | None = None,
     return metrics
 
 
+def segment_roofline(solver, segment: dict, status: str) -> dict | None:
+    """This segment's MLUPS (first, compiling call left out) against the copy-bandwidth ceiling
+    measured now, on the same arch and threads (lbm/roofline.py); None where the segment timed
+    no step or was interrupted, and the error where the measurement itself fails (the summary
+    is still written)."""
+    if segment["timed_s"] <= 0 or status == "interrupted":
+        return None
+    mlups = segment["timed_steps"] * solver.work_per_step / segment["timed_s"] / 1e6
+    try:
+        return roofline.measure(solver, mlups)
+    except (RuntimeError, MemoryError) as exc:  # e.g. no device memory left for the copy
+        return {"mlups": mlups, "error": f"{type(exc).__name__}: {exc}"}
+
+
 def contact_angle_drift(history: list[dict]) -> float | None:
     """Change of the droplet angle over the last quarter of the run (the output nearest 3/4 of
     the time to the last one): how far from its steady state the measured angle still is."""
@@ -603,9 +617,9 @@ def run(case, out: Path, overwrite: bool = False, arch: str | None = None,
         timed_steps, timed_s = segment_first_call
     rate = timed_steps * solver.work_per_step / timed_s if timed_s > 0 else None
     if case.method == "lbm":
-        mlups = rate / 1e6 if rate else None
-        work = {"node_updates": solver.steps * solver.work_per_step, "mlups": mlups,
-                "roofline": roofline.measure(solver, mlups)}
+        work = {"node_updates": solver.steps * solver.work_per_step,
+                "mlups": rate / 1e6 if rate else None,
+                "roofline": segment_roofline(solver, segment, status)}
     else:
         work = {"particle_steps": solver.steps * solver.work_per_step,
                 "particle_steps_per_s": rate}

@@ -34,6 +34,27 @@ def cavity_dict(**sections):
     return data
 
 
+BUBBLE = {
+    "name": "bubble-test", "method": "lbm",
+    "domain": {"size": [1.0, 1.0]},
+    "fluid": {"density": 5.0, "viscosity": 0.09095},
+    "second_fluid": {"density": 1.0, "viscosity": 0.2274,
+                     "regions": [{"shape": "circle", "centre": [0.5, 0.5], "radius": 0.25}]},
+    "surface_tension": 1.88,
+    "boundaries": {s: {"type": "periodic"} for s in ("left", "right", "bottom", "top")},
+    "time": {"t_end": 0.01},
+    "reference": {"velocity": 0.01, "length": 0.33},
+    "lbm": {"resolution": 32, "tau": 1.5},
+    "output": {"interval": 0.01},
+}
+
+
+def bubble_case(*overrides, **sections):
+    """The test bubble (density ratio 5, periodic box), sections replaced, --set overrides."""
+    data = {**BUBBLE, **sections}
+    return case_from_dict(data, list(overrides))
+
+
 def make_case(data, *overrides):
     return case_from_dict(data, list(overrides))
 

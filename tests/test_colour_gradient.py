@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import BUBBLE, bubble_case
 
 from taichi_flow.config import case_from_dict
 from taichi_flow.config.cgm_params import derive_colour_gradient, rest_weights
@@ -15,26 +16,6 @@ from taichi_flow.lbm.two_phase import ColourGradientSolver
 
 E = np.array(lattice.E, dtype=np.float64)
 RNG = np.random.default_rng(7)
-
-BUBBLE = {
-    "name": "bubble-test", "method": "lbm",
-    "domain": {"size": [1.0, 1.0]},
-    "fluid": {"density": 5.0, "viscosity": 0.09095},
-    "second_fluid": {"density": 1.0, "viscosity": 0.2274,
-                     "regions": [{"shape": "circle", "centre": [0.5, 0.5], "radius": 0.25}]},
-    "surface_tension": 1.88,
-    "boundaries": {s: {"type": "periodic"} for s in ("left", "right", "bottom", "top")},
-    "time": {"t_end": 0.01},
-    "reference": {"velocity": 0.01, "length": 0.33},
-    "lbm": {"resolution": 32, "tau": 1.5},
-    "output": {"interval": 0.01},
-}
-
-
-def bubble_case(*overrides, **sections):
-    data = {**BUBBLE, **sections}
-    return case_from_dict(data, list(overrides))
-
 
 @pytest.mark.parametrize("alpha", [0.2, 4 / 9, 0.84, 0.9992])
 def test_rest_weights_sum_to_one_and_give_isotropic_pressure(alpha):

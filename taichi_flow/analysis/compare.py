@@ -17,7 +17,7 @@ PLOTTED = ("holdup_probe", "holdup_mean", "u_gas", "u_liquid", "u_mixture", "n_l
            "dp", "kinetic_energy", "max_speed", "front_x", "bubble_tip", "spike_tip")
 RUN_KEYS = ("case", "method", "status", "precision", "threads", "steps", "simulated_time_s",
             "wall_time_s", "mlups", "particle_steps_per_s")
-ROOFLINE_KEYS = ("share", "roofline_mlups", "copy_bandwidth_gb_s")
+ROOFLINE_KEYS = ("share", "roofline_mlups", "copy_bandwidth_gb_s", "share_of_moved")
 
 
 def load_run(directory: Path) -> tuple[dict, dict[str, np.ndarray]]:
@@ -45,7 +45,8 @@ def speed_context(summary: dict) -> str:
     (lattice runs, summary ``roofline``) or the mean neighbour count (particle runs)."""
     roof = summary.get("roofline")
     if roof and roof.get("share") is not None:
-        return f"{100 * roof['share']:.0f} % of {roof['roofline_mlups']:.0f} MLUPS"
+        return (f"{100 * roof['share']:.0f} % of the {roof['roofline_mlups']:.0f} MLUPS roofline"
+                f" ({roof['copy_bandwidth_gb_s']:.1f} GB/s copy)")
     neighbours = (summary.get("metrics") or {}).get("mean_neighbours")
     return f"{neighbours:.1f} neighbours" if neighbours is not None else "—"
 

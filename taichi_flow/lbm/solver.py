@@ -284,6 +284,7 @@ class LBMSolver:
         return self.nx * self.ny
 
     values_per_node = 18  # least traffic of a node update: 9 populations read, 9 written
+    values_moved_per_node = 18  # what the step moves (ρ, u are written once per step(n) call)
     population_sets = 2  # pull from one set into the other
 
     @property

@@ -846,10 +846,19 @@ class ColourGradientSolver:
     def work_per_step(self) -> int:
         return self.nx * self.ny
 
-    # Least traffic of a node update: both colours' 9 populations read and written, the colour
-    # field written and read back once (2 x 2 x 9 + 2); two colours x two (pull) slots.
+    # Least traffic of a node update (a fused step): both colours' 9 populations read and
+    # written, the colour field written and read back once (2 x 2 x 9 + 2); two colours x two
+    # (pull) slots.
     values_per_node = 38
     population_sets = 4
+
+    @property
+    def values_moved_per_node(self) -> int:
+        """What this two-kernel step moves: collide pulls 18, reads the moment fields (ρ_r, ρ_b,
+        u, ψ; + q with the Hermite correction) and writes 18; moments pulls the 18 again and
+        writes the moment fields: 64 (68)."""
+        moment_fields = len(self.fields)
+        return 3 * 18 + 2 * moment_fields
 
     @property
     def population_shape(self) -> tuple[int, int, int]:
