@@ -69,6 +69,7 @@ def row(s: dict, status: str, reynolds: int) -> dict:
     speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
     return {"re": reynolds, "status": status, "regime": m.get("regime"),
             "n_light_regions": m.get("n_light_regions"),
+            "n_taylor_bubbles": m.get("n_taylor_bubbles"),
             "bubble_speed_ratio": m.get("bubble_speed_ratio"),
             "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
             "slug_frequency_hz": m.get("slug_frequency_hz"),
@@ -104,13 +105,15 @@ def write(rows, args) -> None:
              "- regime, regions and speeds detected by taichi_flow/analysis/slugs.py from the "
              "final state (speeds averaged over the last quarter of the outputs); "
              "U_gas/U_mix = mean u_x of the gas over the area-mean u_x (thesis ≈ 1.3).", "",
-             f"| Re | status | regime | light regions | U_gas/U_mix | U_gas/U_liq | slug f [Hz] "
+             f"| Re | status | regime | light regions | Taylor bubbles | U_gas/U_mix | U_gas/U_liq "
+             "| slug f [Hz] "
              f"| slug length [m] | mass balance | t [s] | steps | nodes | wall [s] | {unit} "
-             "| roofline share or neighbours | τ (liquid, gas) | thesis |", "|" + "---|" * 17]
+             "| roofline share or neighbours | τ (liquid, gas) | thesis |", "|" + "---|" * 18]
     for r in rows:
         tau = ", ".join(f"{t:.4g}" for t in r["tau"]) if r["tau"] else "—"
         lines.append(f"| {r['re']} | {r['status'][:60]} | {fmt(r['regime'])} | "
-                     f"{fmt(r['n_light_regions'])} | {fmt(r['bubble_speed_ratio'])} | "
+                     f"{fmt(r['n_light_regions'])} | {fmt(r['n_taylor_bubbles'])} | "
+                     f"{fmt(r['bubble_speed_ratio'])} | "
                      f"{fmt(r['gas_over_liquid_speed'])} | {fmt(r['slug_frequency_hz'])} | "
                      f"{fmt(r['slug_length_mean'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['nodes']} | {r['wall_s']:.0f} | "
