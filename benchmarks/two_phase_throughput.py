@@ -3,9 +3,8 @@
 Per precision (one process each): the two-phase solver on an N² periodic box with a bubble
 (surface tension on, Galilean correction on), median MLUPS over repeats, then the copy bandwidth
 that every case run measures too (taichi_flow/lbm/roofline.py: read + write over as many bytes
-as the populations hold, in their streaming layout, median over repeats). The roofline counts
-the minimum traffic of one node update: both population sets read and written (2 x 2 x 9
-values) plus the colour field written and read once (2 values), 38 values per node.
+as the populations hold, in their streaming layout, median over repeats) over the least traffic
+of a node update (ColourGradientSolver.values_per_node).
 Single-phase scenes never reach this solver (no second fluid: the single-phase LBMSolver runs,
 see benchmarks/lbm_throughput.py).
 

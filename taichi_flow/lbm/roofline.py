@@ -88,7 +88,6 @@ def measure(solver, mlups: float) -> dict:
     itemsize = np.dtype(backend.numpy_real()).itemsize
     bandwidth = copy_bandwidth((planes * sets // 2, nx, ny))
     ceiling = bandwidth * 1e9 / (solver.values_per_node * itemsize) / 1e6
-    moved = bandwidth * 1e9 / (solver.values_moved_per_node * itemsize) / 1e6
     working_set = sets * planes * nx * ny * itemsize
     llc = last_level_cache_bytes()
     return {
@@ -98,7 +97,7 @@ def measure(solver, mlups: float) -> dict:
         "roofline_mlups": ceiling,
         "share": mlups / ceiling,
         "values_moved_per_node": solver.values_moved_per_node,
-        "share_of_moved": mlups / moved,
+        "share_of_moved": mlups / ceiling * solver.values_moved_per_node / solver.values_per_node,
         "population_bytes": working_set,
         "last_level_cache_bytes": llc,
         "populations_fit_in_cache": working_set <= llc if llc else None,
