@@ -3,8 +3,8 @@ description: periodic pipe, bubbly flow coalescing into Taylor bubbles, Re 50
 method: lbm
 backend:
   arch: auto
-  precision: f32
-  threads: null
+  precision: f64
+  threads: 1
 domain:
   size:
   - 0.6
@@ -20,6 +20,7 @@ second_fluid:
     count: 12
     seed: 1
     gap: 0.1
+    repeat: 1
     centre: null
     radius: 0.02
     lower: null
@@ -33,6 +34,7 @@ second_fluid:
     count: 9
     seed: 2
     gap: 0.3
+    repeat: 1
     centre: null
     radius: 0.006667
     lower: null
@@ -56,6 +58,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   right:
@@ -66,6 +69,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   bottom:
@@ -76,6 +80,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: 10.0
   top:
@@ -86,6 +91,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: 10.0
 initial_velocity:
@@ -130,6 +136,7 @@ output:
   streamlines: false
   fps: 12
   renderer: matplotlib
+  checkpoint_interval: 10.0
 analysis:
   ghia: null
   average_last: 0.0

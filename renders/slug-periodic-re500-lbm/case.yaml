@@ -4,8 +4,8 @@ description: periodic pipe, bubbly flow coalescing into annular flow expected, R
 method: lbm
 backend:
   arch: auto
-  precision: f32
-  threads: null
+  precision: f64
+  threads: 1
 domain:
   size:
   - 0.6
@@ -21,6 +21,7 @@ second_fluid:
     count: 12
     seed: 1
     gap: 0.1
+    repeat: 1
     centre: null
     radius: 0.02
     lower: null
@@ -34,6 +35,7 @@ second_fluid:
     count: 9
     seed: 2
     gap: 0.3
+    repeat: 1
     centre: null
     radius: 0.006667
     lower: null
@@ -57,6 +59,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   right:
@@ -67,6 +70,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: null
   bottom:
@@ -77,6 +81,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: 10.0
   top:
@@ -87,6 +92,7 @@ boundaries:
     second_fluid_velocity: null
     second_fluid_span: null
     interface_disturbance: null
+    ramp_time: 0.0
     backflow: allow
     contact_angle: 10.0
 initial_velocity:
@@ -131,6 +137,7 @@ output:
   streamlines: false
   fps: 12
   renderer: matplotlib
+  checkpoint_interval: 10.0
 analysis:
   ghia: null
   average_last: 0.0
