@@ -17,30 +17,27 @@ has F = ρ_l g), as a markdown table.
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
+import numpy as np
 import yaml
+
+from taichi_flow.analysis.compare import load_run
 
 
 def budget(run: Path, times: list[float]) -> dict:
     """u_mixture and M at the output nearest each time, and the case's phases and g_x."""
     case = yaml.safe_load((run / "case.yaml").read_text())
     rho_l, rho_g = case["fluid"]["density"], case["second_fluid"]["density"]
-    rows = list(csv.DictReader((run / "series.csv").open()))
-    t_all = [float(r["time"]) for r in rows]
+    _, series = load_run(run)
+    held = series["holdup_mean"]
+    momentum = rho_l * held * series["u_liquid"] + rho_g * (1 - held) * series["u_gas"]
     out = {"name": run.name, "method": case["method"], "g": case["body_force"][0],
-           "rho_mean": None, "at": {}}
+           "rho_mean": rho_l * held[0] + rho_g * (1 - held[0]), "at": {}}
     for t in times:
-        k = min(range(len(rows)), key=lambda i: abs(t_all[i] - t))
-        if abs(t_all[k] - t) > 1e-3:
-            continue
-        r = rows[k]
-        held = float(r["holdup_mean"])
-        m = rho_l * held * float(r["u_liquid"]) + rho_g * (1 - held) * float(r["u_gas"])
-        out["at"][t] = (float(r["u_mixture"]), m)
-        if out["rho_mean"] is None:
-            out["rho_mean"] = rho_l * held + rho_g * (1 - held)
+        k = int(np.argmin(np.abs(series["time"] - t)))
+        if abs(series["time"][k] - t) <= 1e-3:
+            out["at"][t] = (series["u_mixture"][k], momentum[k])
     return out
 
 
