@@ -20,7 +20,7 @@ import re
 import time
 from pathlib import Path
 
-from taichi_flow.analysis.compare import speed_context
+from taichi_flow.analysis.compare import load_run, speed_context
 from taichi_flow.config import load_case
 from taichi_flow.simulation import InstabilityError, run
 
@@ -48,12 +48,13 @@ def main() -> None:
             found = re.search(r"-re(\d+)", s["case"])
             if found is None:
                 raise SystemExit(f"{d}: case name {s['case']!r} has no -re<Re> in it")
-            rows.append(row(s, s["status"], int(found.group(1))))
+            rows.append(row(s, s["status"], int(found.group(1)), history(d)))
     else:
         for reynolds in args.re:
             name = f"re{reynolds}-{args.method}"
             case = load_case(ROOT / "cases" / f"slug-periodic-{name}.yaml", args.set)
-            rows.append(row(*run_case(case, args.out / f"{name}{args.suffix}"), reynolds))
+            out = args.out / f"{name}{args.suffix}"
+            rows.append(row(*run_case(case, out), reynolds, history(out)))
     for r in rows:
         print(f"Re {r['re']:4d}: {r['status'][:60]}, regime {r['regime']}, "
               f"{r['n_light_regions']} light regions, U_gas/U_mix {r['bubble_speed_ratio']}, "
@@ -63,13 +64,27 @@ def main() -> None:
     write(rows, args)
 
 
-def row(s: dict, status: str, reynolds: int) -> dict:
-    """One table row from a run's summary."""
+def history(run_dir: Path) -> str:
+    """When the light-region / Taylor-bubble counts of series.csv change: "t: regions/Taylor"
+    at the first output of each new pair (the final counts alone hide a transient such as
+    three Taylor bubbles for a while)."""
+    _, series = load_run(run_dir)
+    changes, last = [], None
+    for t, regions, taylor in zip(series.get("time", ()), series.get("n_light_regions", ()),
+                                  series.get("n_taylor_bubbles", ()), strict=True):
+        if (regions, taylor) != last:
+            changes.append(f"{t:.3g}: {regions:.0f}/{taylor:.0f}")
+            last = (regions, taylor)
+    return ", ".join(changes) or "—"
+
+
+def row(s: dict, status: str, reynolds: int, counts: str) -> dict:
+    """One table row from a run's summary and its count history."""
     m = s.get("metrics", {})
     speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
     return {"re": reynolds, "status": status, "regime": m.get("regime"),
             "n_light_regions": m.get("n_light_regions"),
-            "n_taylor_bubbles": m.get("n_taylor_bubbles"),
+            "n_taylor_bubbles": m.get("n_taylor_bubbles"), "count_history": counts,
             "bubble_speed_ratio": m.get("bubble_speed_ratio"),
             "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
             "slug_frequency_hz": m.get("slug_frequency_hz"),
@@ -104,11 +119,14 @@ def write(rows, args) -> None:
              f"{' --suffix=' + args.suffix if args.suffix else ''}`",
              "- regime, regions and speeds detected by taichi_flow/analysis/slugs.py from the "
              "final state (speeds averaged over the last quarter of the outputs); "
-             "U_gas/U_mix = mean u_x of the gas over the area-mean u_x (thesis ≈ 1.3).", "",
+             "U_gas/U_mix = mean u_x of the gas over the area-mean u_x (thesis ≈ 1.3); "
+             "counts over time: at the first output [s] of each new pair, light regions / Taylor "
+             "bubbles (series.csv).", "",
              f"| Re | status | regime | light regions | Taylor bubbles | U_gas/U_mix | U_gas/U_liq "
              "| slug f [Hz] "
              f"| slug length [m] | mass balance | t [s] | steps | nodes | wall [s] | {unit} "
-             "| roofline share or neighbours | τ (liquid, gas) | thesis |", "|" + "---|" * 18]
+             "| roofline share or neighbours | τ (liquid, gas) | thesis | counts over time |",
+             "|" + "---|" * 19]
     for r in rows:
         tau = ", ".join(f"{t:.4g}" for t in r["tau"]) if r["tau"] else "—"
         lines.append(f"| {r['re']} | {r['status'][:60]} | {fmt(r['regime'])} | "
@@ -118,7 +136,7 @@ def write(rows, args) -> None:
                      f"{fmt(r['slug_length_mean'])} | {fmt(r['mass_balance_rel'], '.2g')} | "
                      f"{fmt(r['t'])} | {r['steps']} | {r['nodes']} | {r['wall_s']:.0f} | "
                      f"{fmt(r['speed'], '.3g')} | {r['speed_context']} | {tau} | "
-                     f"{r['thesis']} |")
+                     f"{r['thesis']} | {r['count_history']} |")
     save(RESULTS / f"slug-periodic-{args.method}{args.suffix}", lines, rows)
 
 
