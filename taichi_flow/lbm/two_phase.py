@@ -583,8 +583,8 @@ class ColourGradientSolver:
                 value = extrapolate_psi(x, y)
             return value
 
-        @ti.func
-        def moments_of(src_r: ti.template(), src_b: ti.template()):
+        @ti.kernel
+        def moments(src_r: ti.template(), src_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
                 if ti.static(has_interior):
                     if solid[x, y] != 0:
@@ -640,9 +640,9 @@ class ColourGradientSolver:
                         qx_f[x, y] = qx_f[sx, sy]
                         qy_f[x, y] = qy_f[sx, sy]
 
-        @ti.func
-        def collide_into(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
-                         dst_b: ti.template()):
+        @ti.kernel
+        def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
+                    dst_b: ti.template()):
             for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
                 if ti.static(has_interior):
                     if solid[x, y] != 0:
@@ -692,32 +692,6 @@ class ColourGradientSolver:
                     dst_b[i, x, y] = f[i] - red
 
         @ti.kernel
-        def moments(src_r: ti.template(), src_b: ti.template()):
-            moments_of(src_r, src_b)
-
-        @ti.kernel
-        def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
-                    dst_b: ti.template()):
-            collide_into(src_r, src_b, dst_r, dst_b)
-
-        @ti.kernel
-        def advance_one(a_r: ti.template(), a_b: ti.template(), b_r: ti.template(),
-                        b_b: ti.template()):
-            """One whole step a → b (collision, then the moments of b) in one launch."""
-            collide_into(a_r, a_b, b_r, b_b)
-            moments_of(b_r, b_b)
-
-        @ti.kernel
-        def advance_two(a_r: ti.template(), a_b: ti.template(), b_r: ti.template(),
-                        b_b: ti.template()):
-            """Two whole steps a → b → a in one launch instead of four (40 across the pipe,
-            9600 nodes: 2 % less time per step on one thread, 4 % on two; same bits)."""
-            collide_into(a_r, a_b, b_r, b_b)
-            moments_of(b_r, b_b)
-            collide_into(b_r, b_b, a_r, a_b)
-            moments_of(a_r, a_b)
-
-        @ti.kernel
         def initialise(dst_r: ti.template(), dst_b: ti.template(), rr: ti.types.ndarray(),
                        rb: ti.types.ndarray(), ux: ti.types.ndarray(), uy: ti.types.ndarray()):
             """Stored populations whose streaming gives every fluid node the equilibrium of its
@@ -744,7 +718,6 @@ class ColourGradientSolver:
                                                                 v, hermite)
 
         self._moments, self._collide = moments, collide
-        self._advance_one, self._advance_two = advance_one, advance_two
         self.solid.from_numpy(mask)
         if open_sides:
             data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
@@ -820,19 +793,7 @@ class ColourGradientSolver:
     def step(self, n: int = 1) -> None:
         """Advance n steps; macroscopic fields match the populations and every launch has finished
         on return (so that a GPU run's timings include its kernels)."""
-        while n > 0:
-            if not (self._ramping or self._disturbed):  # no host work between the steps
-                a, b = self._pair(self._cur), self._pair(1 - self._cur)
-                if n >= 2:
-                    self._advance_two(*a, *b)
-                    self.steps += 2
-                    n -= 2
-                else:
-                    self._advance_one(*a, *b)
-                    self._cur = 1 - self._cur
-                    self.steps += 1
-                    n -= 1
-                continue
+        for _ in range(n):
             if self._ramping:  # the ramp factors of this step's inflow
                 self._set_ramp((self.steps + 1) * self.dt)
             self._collide(*self._pair(self._cur), *self._pair(1 - self._cur))
@@ -840,7 +801,6 @@ class ColourGradientSolver:
             self.steps += 1
             self._move_inlet_spans()
             self._moments(*self._pair(self._cur))
-            n -= 1
         self.time = self.steps * self.dt
         backend.synchronize()
 
