@@ -72,6 +72,8 @@ def history(run_dir: Path) -> str:
     changes, last = [], None
     for t, regions, taylor in zip(series.get("time", ()), series.get("n_light_regions", ()),
                                   series.get("n_taylor_bubbles", ()), strict=True):
+        if regions != regions or taylor != taylor:  # NaN: no count at this output
+            continue
         if (regions, taylor) != last:
             changes.append(f"{t:.3g}: {regions:.0f}/{taylor:.0f}")
             last = (regions, taylor)
