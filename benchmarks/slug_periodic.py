@@ -44,17 +44,17 @@ def main() -> None:
     rows = []
     if args.runs:
         for d in args.runs:
-            s = json.loads((d / "summary.json").read_text())
+            s, series = load_run(d)
             found = re.search(r"-re(\d+)", s["case"])
             if found is None:
                 raise SystemExit(f"{d}: case name {s['case']!r} has no -re<Re> in it")
-            rows.append(row(s, s["status"], int(found.group(1)), history(d)))
+            rows.append(row(s, s["status"], int(found.group(1)), history(series)))
     else:
         for reynolds in args.re:
             name = f"re{reynolds}-{args.method}"
             case = load_case(ROOT / "cases" / f"slug-periodic-{name}.yaml", args.set)
             out = args.out / f"{name}{args.suffix}"
-            rows.append(row(*run_case(case, out), reynolds, history(out)))
+            rows.append(row(*run_case(case, out), reynolds, history(load_run(out)[1])))
     for r in rows:
         print(f"Re {r['re']:4d}: {r['status'][:60]}, regime {r['regime']}, "
               f"{r['n_light_regions']} light regions, U_gas/U_mix {r['bubble_speed_ratio']}, "
@@ -64,11 +64,10 @@ def main() -> None:
     write(rows, args)
 
 
-def history(run_dir: Path) -> str:
+def history(series: dict) -> str:
     """When the light-region / Taylor-bubble counts of series.csv change: "t: regions/Taylor"
     at the first output of each new pair (the final counts alone hide a transient such as
     three Taylor bubbles for a while)."""
-    _, series = load_run(run_dir)
     changes, last = [], None
     for t, regions, taylor in zip(series.get("time", ()), series.get("n_light_regions", ()),
                                   series.get("n_taylor_bubbles", ()), strict=True):
