@@ -15,8 +15,8 @@ annular is a state the model keeps and the bubbly start's outcome is a matter of
 coalesce. How a perturbation fares is read from the VTK snapshots: the core's centre line
 y_c(x) (gas-weighted mean y of each column) and thickness, and the amplitude of their Fourier
 mode of wavelength L/3 (the sinuous and varicose starts' mode), with the core's mean offset from
-the axis. Reading the LBM's .vti needs the `vtk` package (pip install vtk); the SPH's .vtu is read
-with meshio. Writes benchmarks/results/slug-periodic-annular-start<suffix>.{md,json}.
+the axis. Reading the LBM's .vti needs the `vtk` package (pip install -e '.[bench]'); the SPH's
+.vtu is read with meshio. Writes benchmarks/results/slug-periodic-annular-start<suffix>.{md,json}.
 
     python benchmarks/slug_periodic_annular_start.py [--method lbm] [--re 50 500]
                                                       [--starts varicose sinuous]
@@ -120,8 +120,8 @@ def gas_columns(path: Path, length: float, columns: int, dp: float | None):
             import vtk
             from vtk.util.numpy_support import vtk_to_numpy
         except ImportError:
-            raise SystemExit("reading the LBM's .vti snapshots needs vtk: pip install vtk") \
-                from None
+            raise SystemExit("reading the LBM's .vti snapshots needs vtk: "
+                             "pip install -e '.[bench]'") from None
         reader = vtk.vtkXMLImageDataReader()
         reader.SetFileName(str(path))
         reader.Update()
