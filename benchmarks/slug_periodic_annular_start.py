@@ -41,6 +41,7 @@ from slug_periodic import history
 
 from taichi_flow.analysis.compare import load_run, speed_context
 from taichi_flow.config import case_from_dict, load_case
+from taichi_flow.geometry.box import FLUID
 from taichi_flow.geometry.regions import second_fluid_fraction
 from taichi_flow.simulation import run
 
@@ -96,7 +97,8 @@ def core_case(method: str, reynolds: int, start: str, sets: list[str]):
 
 
 def table_row(directory: Path, method: str, reynolds: int, start: str) -> dict:
-    """A run's row: the analysis' final counts and the counts' history from series.csv."""
+    """A run's row: the analysis' final counts, their history from series.csv and the core's
+    shape over the VTK snapshots."""
     s, series = load_run(directory)
     m = s.get("metrics", {})
     speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
@@ -136,7 +138,7 @@ def gas_columns(path: Path, length: float, columns: int, dp: float | None):
         centre = (gas * y).sum(axis=1) / np.maximum(gas.sum(axis=1), 1e-300)
         return x, centre, thickness
     mesh = meshio.read(path)
-    fluid = mesh.point_data["kind"] == 0  # FLUID particles (geometry/box.py)
+    fluid = mesh.point_data["kind"] == FLUID
     gas = fluid & (mesh.point_data["phase"] < 0.5)
     xs, ys = mesh.points[gas, 0] % length, mesh.points[gas, 1]
     bins = np.linspace(0.0, length, columns + 1)
