@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 import platform
 import re
 import time
@@ -37,7 +36,7 @@ from pathlib import Path
 
 import meshio
 import numpy as np
-from slug_periodic import history
+from slug_periodic import fmt, history, save
 
 from taichi_flow.analysis.compare import load_run, speed_context
 from taichi_flow.config import case_from_dict, load_case
@@ -250,9 +249,6 @@ def write(rows: list[dict], args) -> None:
              "amplitude / offset [mm] | e-folding time [s] | U_gas/U_liq | nodes / particles "
              "| wall [s] | MLUPS or 1e6 particle-steps/s |", "|" + "---|" * 17]
 
-    def fmt(v, spec=".4g"):
-        return "—" if v is None else (format(v, spec) if isinstance(v, float) else str(v))
-
     for r in rows:
         lines.append(f"| {r['method']} | {r['re']} | {r['start']} | {r['t']:.3g} | {r['status']} | "
                      f"{r['regime']} | {r['light_regions']} | {r['taylor_bubbles']} | "
@@ -260,10 +256,7 @@ def write(rows: list[dict], args) -> None:
                      f"{fmt(decay_time(r['shape']), '.3g')} | "
                      f"{fmt(r['gas_over_liquid_speed'])} | "
                      f"{r['size']} | {r['wall_s']:.0f} | {r['speed']:.3g} ({r['speed_context']}) |")
-    RESULTS.mkdir(exist_ok=True)
-    stem = RESULTS / f"slug-periodic-annular-start{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows, indent=1))
+    save(RESULTS / f"slug-periodic-annular-start{args.suffix}", lines, rows)
     print("\n".join(lines))
 
 
