@@ -115,7 +115,8 @@ def table_row(directory: Path, method: str, reynolds: int, start: str) -> dict:
 
 def gas_columns(path: Path, length: float, columns: int, dp: float | None):
     """Column centres x, gas-weighted mean y and gas thickness of each column of a snapshot
-    (.vti: lattice columns; .vtu: ``columns`` bins of particles of spacing ``dp``)."""
+    (.vti: lattice columns; .vtu: ``columns`` bins of particles of spacing ``dp``). A column
+    without gas reads centre 0: the measure is meant for a core that spans the pipe (annular)."""
     if path.suffix == ".vti":
         try:
             import vtk
