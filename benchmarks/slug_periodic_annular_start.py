@@ -95,7 +95,7 @@ def core_case(method: str, reynolds: int, start: str, sets: list[str]):
     return case_with(round(0.5 * (lo + hi), 7))
 
 
-def table_row(directory: Path, method: str, reynolds: int, start: str) -> dict:
+def table_row(directory: Path, case, method: str, reynolds: int, start: str) -> dict:
     """A run's row: the analysis' final counts, their history from series.csv and the core's
     shape over the VTK snapshots."""
     s, series = load_run(directory)
@@ -106,8 +106,7 @@ def table_row(directory: Path, method: str, reynolds: int, start: str) -> dict:
             "regime": m.get("regime"), "light_regions": m.get("n_light_regions"),
             "taylor_bubbles": m.get("n_taylor_bubbles"), "counts": history(series),
             "regimes": regime_history(directory),
-            "shape": core_shape(directory, *load_case(directory / "case.yaml").domain.size,
-                                s.get("sph", {}).get("dp")),
+            "shape": core_shape(directory, *case.domain.size, s.get("sph", {}).get("dp")),
             "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
             "wall_s": s["wall_time_s"], "speed": speed, "speed_context": speed_context(s),
             "size": s["lbm"]["nx"] * s["lbm"]["ny"] if "lbm" in s else s["sph"]["fluid_particles"]}
@@ -208,18 +207,19 @@ def main() -> None:
     rows = []
     if args.runs:
         for d in args.runs:
-            name = load_case(d / "case.yaml").name
+            case = load_case(d / "case.yaml")
+            name = case.name
             found = re.search(r"-re(\d+)-(lbm|sph)-(.+)-core$", name)
             if found is None:
                 raise SystemExit(f"{d}: case name {name!r} is not …-re<Re>-<method>-<start>-core")
-            rows.append(table_row(d, found[2], int(found[1]), found[3]))
+            rows.append(table_row(d, case, found[2], int(found[1]), found[3]))
     else:
         for reynolds in args.re:
             for start in args.starts:
                 out = args.out / f"re{reynolds}-{args.method}-{start}"
-                run(core_case(args.method, reynolds, start, args.set), out, overwrite=True,
-                    progress=False)
-                rows.append(table_row(out, args.method, reynolds, start))
+                case = core_case(args.method, reynolds, start, args.set)
+                run(case, out, overwrite=True, progress=False)
+                rows.append(table_row(out, case, args.method, reynolds, start))
                 r = rows[-1]
                 print(f"{args.method} Re {reynolds} {start}: {r['regime']}, "
                       f"{r['light_regions']} light regions, counts {r['counts']}, "
