@@ -112,27 +112,32 @@ def table_row(directory: Path, case, method: str, reynolds: int, start: str) -> 
             "size": s["lbm"]["nx"] * s["lbm"]["ny"] if "lbm" in s else s["sph"]["fluid_particles"]}
 
 
+def lattice_gas(path: Path):
+    """Node centres x, y, the light-phase fraction gas[x, y] and the node spacing in y of an LBM
+    .vti snapshot."""
+    try:
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        raise SystemExit("reading the LBM's .vti snapshots needs vtk: "
+                         "pip install -e '.[bench]'") from None
+    reader = vtk.vtkXMLImageDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    image = reader.GetOutput()
+    nx, ny = (n - 1 for n in image.GetDimensions()[:2])
+    (x0, y0, _), (dx, dy, _) = image.GetOrigin(), image.GetSpacing()
+    phase = vtk_to_numpy(image.GetCellData().GetArray("phase")).reshape(ny, nx).T
+    gas = np.clip(1.0 - phase, 0.0, 1.0)  # phase 1 = the case's fluid (liquid)
+    return x0 + (np.arange(nx) + 0.5) * dx, y0 + (np.arange(ny) + 0.5) * dy, gas, dy
+
+
 def gas_columns(path: Path, length: float, columns: int, dp: float | None):
     """Column centres x, gas-weighted mean y and gas thickness of each column of a snapshot
     (.vti: lattice columns; .vtu: ``columns`` bins of particles of spacing ``dp``). A column
     without gas reads centre 0: the measure is meant for a core that spans the pipe (annular)."""
     if path.suffix == ".vti":
-        try:
-            import vtk
-            from vtk.util.numpy_support import vtk_to_numpy
-        except ImportError:
-            raise SystemExit("reading the LBM's .vti snapshots needs vtk: "
-                             "pip install -e '.[bench]'") from None
-        reader = vtk.vtkXMLImageDataReader()
-        reader.SetFileName(str(path))
-        reader.Update()
-        image = reader.GetOutput()
-        nx, ny = (n - 1 for n in image.GetDimensions()[:2])
-        (x0, y0, _), (dx, dy, _) = image.GetOrigin(), image.GetSpacing()
-        phase = vtk_to_numpy(image.GetCellData().GetArray("phase")).reshape(ny, nx).T
-        gas = np.clip(1.0 - phase, 0.0, 1.0)  # phase 1 = the case's fluid (liquid)
-        y = y0 + (np.arange(ny) + 0.5) * dy
-        x = x0 + (np.arange(nx) + 0.5) * dx
+        x, y, gas, dy = lattice_gas(path)
         thickness = gas.sum(axis=1) * dy
         centre = (gas * y).sum(axis=1) / np.maximum(gas.sum(axis=1), 1e-300)
         return x, centre, thickness
