@@ -199,37 +199,47 @@ def regime_history(directory: Path) -> str:
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    rows, args = sweep_starts(__doc__, STARTS, "slug-periodic-annular-start", "core", core_case,
+                              table_row)
+    write(rows, args)
+
+
+def sweep_starts(doc: str, starts: tuple, out: str, tag: str, build_case, row_of):
+    """The command line and run loop shared by the start scripts: runs
+    ``build_case(method, Re, start, sets)`` for each Re × start into --out/re<Re>-<method>-<start>
+    (or reads finished runs, case names …-re<Re>-<method>-<start>-<tag>, with --runs) and
+    returns the rows ``row_of(directory, case, method, Re, start)`` and the arguments."""
+    p = argparse.ArgumentParser(description=doc.splitlines()[0])
     p.add_argument("--method", choices=("lbm", "sph"), default="lbm")
     p.add_argument("--re", type=int, nargs="+", default=[50, 500])
-    p.add_argument("--starts", nargs="+", default=list(STARTS), choices=STARTS)
+    p.add_argument("--starts", nargs="+", default=list(starts), choices=starts)
     p.add_argument("--set", action="append", default=[])
-    p.add_argument("--out", type=Path, default=ROOT / "runs" / "slug-periodic-annular-start")
+    p.add_argument("--out", type=Path, default=ROOT / "runs" / out)
     p.add_argument("--runs", type=Path, nargs="+",
-                   help="finished runs of this script (case names …-re<Re>-<method>-<start>-core)")
+                   help=f"finished runs (case names …-re<Re>-<method>-<start>-{tag})")
     p.add_argument("--suffix", default="")
     args = p.parse_args()
     rows = []
     if args.runs:
         for d in args.runs:
             case = load_case(d / "case.yaml")
-            name = case.name
-            found = re.search(r"-re(\d+)-(lbm|sph)-(.+)-core$", name)
+            found = re.search(rf"-re(\d+)-(lbm|sph)-(.+)-{tag}$", case.name)
             if found is None:
-                raise SystemExit(f"{d}: case name {name!r} is not …-re<Re>-<method>-<start>-core")
-            rows.append(table_row(d, case, found[2], int(found[1]), found[3]))
-    else:
-        for reynolds in args.re:
-            for start in args.starts:
-                out = args.out / f"re{reynolds}-{args.method}-{start}"
-                case = core_case(args.method, reynolds, start, args.set)
-                run(case, out, overwrite=True, progress=False)
-                rows.append(table_row(out, case, args.method, reynolds, start))
-                r = rows[-1]
-                print(f"{args.method} Re {reynolds} {start}: {r['regime']}, "
-                      f"{r['light_regions']} light regions, counts {r['counts']}, "
-                      f"{r['wall_s']:.0f} s", flush=True)
-    write(rows, args)
+                raise SystemExit(f"{d}: case name {case.name!r} is not "
+                                 f"…-re<Re>-<method>-<start>-{tag}")
+            rows.append(row_of(d, case, found[2], int(found[1]), found[3]))
+        return rows, args
+    for reynolds in args.re:
+        for start in args.starts:
+            out = args.out / f"re{reynolds}-{args.method}-{start}"
+            case = build_case(args.method, reynolds, start, args.set)
+            run(case, out, overwrite=True, progress=False)
+            rows.append(row_of(out, case, args.method, reynolds, start))
+            r = rows[-1]
+            print(f"{args.method} Re {reynolds} {start}: {r['regime']}, "
+                  f"{r['light_regions']} light regions, counts {r['counts']}, "
+                  f"{r['wall_s']:.0f} s", flush=True)
+    return rows, args
 
 
 def write(rows: list[dict], args) -> None:

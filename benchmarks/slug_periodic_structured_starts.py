@@ -30,21 +30,18 @@ Writes benchmarks/results/slug-periodic-structured-starts<suffix>.{md,json}.
 
 from __future__ import annotations
 
-import argparse
 import platform
-import re
 import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 from slug_periodic import fmt, history, save
-from slug_periodic_annular_start import lattice_gas, regime_history
+from slug_periodic_annular_start import lattice_gas, regime_history, sweep_starts
 
 from taichi_flow.analysis.compare import load_run, speed_context
 from taichi_flow.config import case_from_dict, load_case
 from taichi_flow.geometry.regions import second_fluid_fraction
-from taichi_flow.simulation import run
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
@@ -135,36 +132,8 @@ def asymmetry_text(pair) -> str:
 
 
 def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--method", choices=("lbm", "sph"), default="lbm")
-    p.add_argument("--re", type=int, nargs="+", default=[50, 500])
-    p.add_argument("--starts", nargs="+", default=list(STARTS), choices=STARTS)
-    p.add_argument("--set", action="append", default=[])
-    p.add_argument("--out", type=Path, default=ROOT / "runs" / "slug-periodic-structured-starts")
-    p.add_argument("--runs", type=Path, nargs="+",
-                   help="finished runs of this script (case names …-re<Re>-<method>-<start>-start)")
-    p.add_argument("--suffix", default="")
-    args = p.parse_args()
-    rows = []
-    if args.runs:
-        for d in args.runs:
-            case = load_case(d / "case.yaml")
-            found = re.search(r"-re(\d+)-(lbm|sph)-(.+)-start$", case.name)
-            if found is None:
-                raise SystemExit(f"{d}: case name {case.name!r} is not "
-                                 "…-re<Re>-<method>-<start>-start")
-            rows.append(table_row(d, case, found[2], int(found[1]), found[3]))
-    else:
-        for reynolds in args.re:
-            for start in args.starts:
-                out = args.out / f"re{reynolds}-{args.method}-{start}"
-                case = structured_case(args.method, reynolds, start, args.set)
-                run(case, out, overwrite=True, progress=False)
-                rows.append(table_row(out, case, args.method, reynolds, start))
-                r = rows[-1]
-                print(f"{args.method} Re {reynolds} {start}: {r['regime']}, "
-                      f"{r['light_regions']} light regions, counts {r['counts']}, "
-                      f"{r['wall_s']:.0f} s", flush=True)
+    rows, args = sweep_starts(__doc__, STARTS, "slug-periodic-structured-starts", "start",
+                              structured_case, table_row)
     write(rows, args)
 
 
