@@ -12,8 +12,8 @@ detects over time:
 * train: the large bubbles in one row on the axis, L/12 apart (a film of 0.1 D between
   neighbours for the case's sizes), small ones as a mirror pair at x = L/6, y = D/2 ± 0.35 D
   (two per third instead of three, radius × √1.5 for the same gas);
-* diamond: a mirror pair of large bubbles at x = L/12, two large on the axis at x = 0.115 L /
-  0.6 and 0.165 L / 0.6, small ones on the axis and as a mirror pair at x = 0;
+* diamond: a mirror pair of large bubbles at x = L/12 (y = D/2 ± 0.22 D), two large on the
+  axis at x = 0.575 L/3 and 0.825 L/3, small ones on the axis and as a mirror pair at x = 0;
 * chain: all 21 bubbles touching in one row on the axis, L S L S L S L per third — for the
   case's sizes 12 · 2R + 9 · 2R/3 = 30 R = L exactly, so the Fig. 4.36 bubbles fill the pipe's
   length in a single row;
