@@ -82,22 +82,27 @@ def core_case(method: str, reynolds: int, start: str, sets: list[str]):
 
     if start != "sinuous":
         return case_with(0.0)
-    ny = data[method]["resolution"]
-    dx = diameter / ny
-    nx = round(length / dx)
     lo, hi = 0.05 * diameter, 0.3 * diameter
     for _ in range(30):  # bisect the chain's radius for the gas fraction on the case's lattice
         mid = 0.5 * (lo + hi)
-        if second_fluid_fraction(case_with(mid), nx, ny, dx).mean() < GAS:
+        if gas_fraction(case_with(mid), method) < GAS:
             lo = mid
         else:
             hi = mid
     return case_with(round(0.5 * (lo + hi), 7))
 
 
-def table_row(directory: Path, case, method: str, reynolds: int, start: str) -> dict:
-    """A run's row: the analysis' final counts, their history from series.csv and the core's
-    shape over the VTK snapshots."""
+def gas_fraction(case, method: str) -> float:
+    """Light-phase fraction of the case's start on its lattice (4 × 4 samples per node)."""
+    length, diameter = case.domain.size
+    ny = getattr(case, method).resolution
+    dx = diameter / ny
+    return float(second_fluid_fraction(case, round(length / dx), ny, dx).mean())
+
+
+def run_row(directory: Path, method: str, reynolds: int, start: str) -> tuple[dict, dict]:
+    """The fields every start script tabulates for a run (the analysis' final counts and their
+    history from series.csv, speeds, size), and the run's summary."""
     s, series = load_run(directory)
     m = s.get("metrics", {})
     speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
@@ -106,10 +111,17 @@ def table_row(directory: Path, case, method: str, reynolds: int, start: str) -> 
             "regime": m.get("regime"), "light_regions": m.get("n_light_regions"),
             "taylor_bubbles": m.get("n_taylor_bubbles"), "counts": history(series),
             "regimes": regime_history(directory),
-            "shape": core_shape(directory, *case.domain.size, s.get("sph", {}).get("dp")),
             "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
             "wall_s": s["wall_time_s"], "speed": speed, "speed_context": speed_context(s),
-            "size": s["lbm"]["nx"] * s["lbm"]["ny"] if "lbm" in s else s["sph"]["fluid_particles"]}
+            "size": s["lbm"]["nx"] * s["lbm"]["ny"] if "lbm" in s else s["sph"]["fluid_particles"]
+            }, s
+
+
+def table_row(directory: Path, case, method: str, reynolds: int, start: str) -> dict:
+    """A run's row: run_row's fields and the core's shape over the VTK snapshots."""
+    row, s = run_row(directory, method, reynolds, start)
+    row["shape"] = core_shape(directory, *case.domain.size, s.get("sph", {}).get("dp"))
+    return row
 
 
 def lattice_gas(path: Path):

@@ -36,12 +36,10 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
-from slug_periodic import fmt, history, save
-from slug_periodic_annular_start import lattice_gas, regime_history, sweep_starts
+from slug_periodic import fmt, save
+from slug_periodic_annular_start import gas_fraction, lattice_gas, run_row, sweep_starts
 
-from taichi_flow.analysis.compare import load_run, speed_context
 from taichi_flow.config import case_from_dict, load_case
-from taichi_flow.geometry.regions import second_fluid_fraction
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "benchmarks" / "results"
@@ -88,14 +86,6 @@ def structured_case(method: str, reynolds: int, start: str, sets: list[str]):
     return case_from_dict(data)
 
 
-def gas_fraction(case, method: str) -> float:
-    """Light-phase fraction of the start on the case's lattice (4 × 4 samples per node)."""
-    length, diameter = case.domain.size
-    ny = getattr(case, method).resolution
-    dx = diameter / ny
-    return float(second_fluid_fraction(case, round(length / dx), ny, dx).mean())
-
-
 def asymmetry(directory: Path) -> tuple[float, float] | None:
     """Largest |gas(x, y) − gas(x, D − y)| and |gas(x, y) − gas(x + L/3, y)| over the last LBM
     snapshot: how far the end state is from mirror-symmetric and from three identical thirds
@@ -112,19 +102,11 @@ def asymmetry(directory: Path) -> tuple[float, float] | None:
 
 
 def table_row(directory: Path, case, method: str, reynolds: int, start: str) -> dict:
-    """A run's row: the analysis' final counts and their history from series.csv."""
-    s, series = load_run(directory)
-    m = s.get("metrics", {})
-    speed = s.get("mlups") or (s.get("particle_steps_per_s") or 0) / 1e6
-    return {"method": method, "re": reynolds, "start": start, "gas": gas_fraction(case, method),
-            "t": s["simulated_time_s"], "status": s["status"], "regime": m.get("regime"),
-            "light_regions": m.get("n_light_regions"),
-            "taylor_bubbles": m.get("n_taylor_bubbles"), "counts": history(series),
-            "regimes": regime_history(directory), "asymmetry": asymmetry(directory),
-            "bubble_speed_ratio": m.get("bubble_speed_ratio"),
-            "gas_over_liquid_speed": m.get("gas_over_liquid_speed"),
-            "wall_s": s["wall_time_s"], "speed": speed, "speed_context": speed_context(s),
-            "size": s["lbm"]["nx"] * s["lbm"]["ny"] if "lbm" in s else s["sph"]["fluid_particles"]}
+    """A run's row: the start scripts' run_row, the start's gas fraction and the end state's
+    asymmetry."""
+    row, summary = run_row(directory, method, reynolds, start)
+    return {**row, "gas": gas_fraction(case, method), "asymmetry": asymmetry(directory),
+            "bubble_speed_ratio": summary.get("metrics", {}).get("bubble_speed_ratio")}
 
 
 def asymmetry_text(pair) -> str:
