@@ -14,14 +14,16 @@ import warnings
 
 from .lattice import EX, EY
 
-LINK_LENGTH = tuple(math.hypot(ex, ey) or 1.0 for ex, ey in zip(EX, EY, strict=True))
+# 1/|e_i| (1 at rest), so that the nine calls of a node share one reciprocal of |F|
+INVERSE_LINK_LENGTH = tuple(1.0 / (math.hypot(ex, ey) or 1.0)
+                            for ex, ey in zip(EX, EY, strict=True))
 
 
 def recoloured_red_i(i: int, f_i, rho_r, rho_b, fx, fy, fnorm, beta: float, phi_r: tuple,
                      phi_b: tuple):
     """The red part of the colour-blind population f_i after recolouring."""
     rho = rho_r + rho_b
-    cos_phi = (EX[i] * fx + EY[i] * fy) / (LINK_LENGTH[i] * (fnorm + 1e-30))
+    cos_phi = (EX[i] * fx + EY[i] * fy) * INVERSE_LINK_LENGTH[i] * (1.0 / (fnorm + 1e-30))
     feq0 = rho_r * phi_r[i] + rho_b * phi_b[i]
     return rho_r / rho * f_i + beta * rho_r * rho_b / (rho * rho) * cos_phi * feq0
 

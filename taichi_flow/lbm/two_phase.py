@@ -273,6 +273,20 @@ def _wrapped(a: np.ndarray, nx: int, ny: int, periodic: tuple[bool, bool]) -> np
     return a
 
 
+def pulls_from_solid(mask: np.ndarray, nx: int, ny: int,
+                     periodic: tuple[bool, bool]) -> np.ndarray:
+    """int8 flags on the padded lattice: 1 at the fluid nodes that stream a population from a
+    solid node, the only ones whose ``pull`` needs the wall rules."""
+    solid = _wrapped(mask != 0, nx, ny, periodic)
+    near = np.zeros_like(solid)
+    for i in range(1, 9):  # solid at x − e_i
+        near |= np.roll(solid, shift=(lattice.EX[i], lattice.EY[i]), axis=(0, 1))
+    flags = np.zeros(mask.shape, dtype=np.int8)
+    inner = np.s_[1:nx + 1, 1:ny + 1]
+    flags[inner] = near[inner] & ~solid[inner]
+    return flags
+
+
 def solid_nodes_next_to_fluid(mask: np.ndarray, nx: int, ny: int) -> np.ndarray:
     """(k, 2) padded indices of interior solid nodes with at least one fluid neighbour."""
     inner = np.s_[1:nx + 1, 1:ny + 1]
@@ -408,6 +422,8 @@ class ColourGradientSolver:
         rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
         qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
         solid = self.solid
+        has_solid = bool(mask.any())
+        wall_pull = ti.field(ti.i8, shape=(NXP, NYP)) if has_solid else None
         has_slip = any(getattr(case.boundaries, side).slip for side in SIDES)
 
         @ti.func
@@ -444,24 +460,30 @@ class ColourGradientSolver:
         @ti.func
         def pull(src: ti.template(), x, y):
             """Post-streaming populations of fluid node (x, y): half-way bounce-back at no-slip
-            walls, specular reflection at free-slip walls (mask 2: horizontal, 3: vertical)."""
+            walls, specular reflection at free-slip walls (mask 2: horizontal, 3: vertical).
+
+            Only the nodes flagged in ``wall_pull`` look at the solid codes of their neighbours
+            (a plain pull elsewhere: 7 % of a pipe step, measured)."""
             f = ti.Vector([0.0] * 9, dt=real)
             for i in ti.static(range(9)):
                 sx, sy = wrap(x - EX[i], y - EY[i])
                 f[i] = src[i, sx, sy]
-                if ti.static(i != 0):
-                    kind = solid[sx, sy]
-                    if kind != 0:
-                        f[i] = src[OPP[i], x, y]
-                        if ti.static(has_slip and EX[i] != 0 and EY[i] != 0):
-                            if kind == 2:  # mirror the normal (y) component
-                                ax, ay = wrap(x - EX[i], y)
-                                if solid[ax, ay] == 0:
-                                    f[i] = src[_index((EX[i], -EY[i])), ax, ay]
-                            elif kind == 3:  # mirror the normal (x) component
-                                ax, ay = wrap(x, y - EY[i])
-                                if solid[ax, ay] == 0:
-                                    f[i] = src[_index((-EX[i], EY[i])), ax, ay]
+            if ti.static(has_solid):
+                if wall_pull[x, y] != 0:
+                    for i in ti.static(range(1, 9)):
+                        sx, sy = wrap(x - EX[i], y - EY[i])
+                        kind = solid[sx, sy]
+                        if kind != 0:
+                            f[i] = src[OPP[i], x, y]
+                            if ti.static(has_slip and EX[i] != 0 and EY[i] != 0):
+                                if kind == 2:  # mirror the normal (y) component
+                                    ax, ay = wrap(x - EX[i], y)
+                                    if solid[ax, ay] == 0:
+                                        f[i] = src[_index((EX[i], -EY[i])), ax, ay]
+                                elif kind == 3:  # mirror the normal (x) component
+                                    ax, ay = wrap(x, y - EY[i])
+                                    if solid[ax, ay] == 0:
+                                        f[i] = src[_index((-EX[i], EY[i])), ax, ay]
             return f
 
         open_sides = self.open_sides = [
@@ -585,31 +607,32 @@ class ColourGradientSolver:
 
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
-            for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
-                if ti.static(has_interior):
-                    if solid[x, y] != 0:
-                        continue
-                fr_in, fb_in = pulled(src_r, src_b, x, y)
-                if ti.static(len(closures) > 0):  # mass bookkeeping of the open sides
-                    for k in ti.static(range(len(closures))):
-                        if closures[k][0](x, y):
-                            inflow, outflow = 0.0, 0.0
-                            for i in ti.static(crossing[k][0]):
-                                inflow += fr_in[i] + fb_in[i]
-                            for i in ti.static(crossing[k][1]):
-                                outflow += src_r[i, x, y] + src_b[i, x, y]
-                            ti.atomic_add(open_flux[k, 0], ti.cast(inflow, ti.f64))
-                            ti.atomic_add(open_flux[k, 1], ti.cast(outflow, ti.f64))
-                rr, rb, ux, uy = macroscopic(fr_in, fb_in)
-                rho_r_f[x, y] = rr
-                rho_b_f[x, y] = rb
-                ux_f[x, y] = ux
-                uy_f[x, y] = uy
-                psi_f[x, y] = colour.colour_field(rr, rb, rho_r0, rho_b0)
-                if ti.static(hermite):
-                    qf = q_r * rr + q_b * rb
-                    qx_f[x, y] = qf * ux
-                    qy_f[x, y] = qf * uy
+            for x in range(1, nx + 1):  # parallel over x, serial y: no index division
+                for y in range(1, ny + 1):
+                    if ti.static(has_interior):
+                        if solid[x, y] != 0:
+                            continue
+                    fr_in, fb_in = pulled(src_r, src_b, x, y)
+                    if ti.static(len(closures) > 0):  # mass bookkeeping of the open sides
+                        for k in ti.static(range(len(closures))):
+                            if closures[k][0](x, y):
+                                inflow, outflow = 0.0, 0.0
+                                for i in ti.static(crossing[k][0]):
+                                    inflow += fr_in[i] + fb_in[i]
+                                for i in ti.static(crossing[k][1]):
+                                    outflow += src_r[i, x, y] + src_b[i, x, y]
+                                ti.atomic_add(open_flux[k, 0], ti.cast(inflow, ti.f64))
+                                ti.atomic_add(open_flux[k, 1], ti.cast(outflow, ti.f64))
+                    rr, rb, ux, uy = macroscopic(fr_in, fb_in)
+                    rho_r_f[x, y] = rr
+                    rho_b_f[x, y] = rb
+                    ux_f[x, y] = ux
+                    uy_f[x, y] = uy
+                    psi_f[x, y] = colour.colour_field(rr, rb, rho_r0, rho_b0)
+                    if ti.static(hermite):
+                        qf = q_r * rr + q_b * rb
+                        qx_f[x, y] = qf * ux
+                        qy_f[x, y] = qf * uy
             if ti.static(has_interior):  # before the ring, whose periodic copies read them
                 for k in range(n_boundary_solids):
                     p = boundary_solids_f[k]
@@ -643,53 +666,54 @@ class ColourGradientSolver:
         @ti.kernel
         def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
                     dst_b: ti.template()):
-            for x, y in ti.ndrange((1, nx + 1), (1, ny + 1)):
-                if ti.static(has_interior):
-                    if solid[x, y] != 0:
-                        continue
-                fr_in, fb_in = pulled(src_r, src_b, x, y)
-                f = fr_in + fb_in
-                rr, rb = rho_r_f[x, y], rho_b_f[x, y]
-                ux, uy = ux_f[x, y], uy_f[x, y]
-                rho = rr + rb
-                psi = psi_f[x, y]
-                omega = colour.interface_omega(psi, omega_r, omega_b, delta, ti.select)
-                s_kin = lam * omega
-                s_q = s_kin
-                if ti.static(magic_q):  # Λ = (1/ω − ½)(1/s_q − ½) = 3/16
-                    s_q = 1.0 / (0.5 + MAGIC / (1.0 / omega - 0.5))
-                s = (1.0, s_kin, s_kin, 1.0, s_q, 1.0, s_q, omega, omega)
-                mr = colour.equilibrium_moments(rr, alpha_r, ux, uy, hermite)
-                mb = colour.equilibrium_moments(rb, alpha_b, ux, uy, hermite)
-                source = [0.0] * 9
-                if ti.static(hermite):
-                    dqx, _ = gradient(qx_f, x, y)
-                    _, dqy = gradient(qy_f, x, y)
-                    if ti.static(energy_source):
-                        source[1] = 3.0 * (1.0 - 0.5 * s_kin) * (dqx + dqy)
-                    source[7] = (1.0 - 0.5 * omega) * (dqx - dqy)
-                g = acceleration()
-                f = relax_moments(f, s, [mr[k] + mb[k] for k in ti.static(range(9))],
-                                  has_gravity, guo_moments(rho * g[0], rho * g[1], ux, uy),
-                                  source, source_moments)
-                cx, cy = gradient(psi_f, x, y)
-                cn = ti.sqrt(cx * cx + cy * cy)
-                if ti.static(has_reorientation):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
-                    if wet_flag[x, y] != 0 and cn > 1e-12:
-                        t = wet_n[x, y]
-                        d1 = (cx / cn - t[0]) ** 2 + (cy / cn - t[1]) ** 2
-                        d2 = (cx / cn - t[2]) ** 2 + (cy / cn - t[3]) ** 2
-                        first = d1 <= d2
-                        cx = cn * ti.select(first, t[0], t[2])
-                        cy = cn * ti.select(first, t[1], t[3])
-                if ti.static(has_tension):
-                    a = amplitude(sigma, omega)
+            for x in range(1, nx + 1):
+                for y in range(1, ny + 1):
+                    if ti.static(has_interior):
+                        if solid[x, y] != 0:
+                            continue
+                    fr_in, fb_in = pulled(src_r, src_b, x, y)
+                    f = fr_in + fb_in
+                    rr, rb = rho_r_f[x, y], rho_b_f[x, y]
+                    ux, uy = ux_f[x, y], uy_f[x, y]
+                    rho = rr + rb
+                    psi = psi_f[x, y]
+                    omega = colour.interface_omega(psi, omega_r, omega_b, delta, ti.select)
+                    s_kin = lam * omega
+                    s_q = s_kin
+                    if ti.static(magic_q):  # Λ = (1/ω − ½)(1/s_q − ½) = 3/16
+                        s_q = 1.0 / (0.5 + MAGIC / (1.0 / omega - 0.5))
+                    s = (1.0, s_kin, s_kin, 1.0, s_q, 1.0, s_q, omega, omega)
+                    mr = colour.equilibrium_moments(rr, alpha_r, ux, uy, hermite)
+                    mb = colour.equilibrium_moments(rb, alpha_b, ux, uy, hermite)
+                    source = [0.0] * 9
+                    if ti.static(hermite):
+                        dqx, _ = gradient(qx_f, x, y)
+                        _, dqy = gradient(qy_f, x, y)
+                        if ti.static(energy_source):
+                            source[1] = 3.0 * (1.0 - 0.5 * s_kin) * (dqx + dqy)
+                        source[7] = (1.0 - 0.5 * omega) * (dqx - dqy)
+                    g = acceleration()
+                    f = relax_moments(f, s, [mr[k] + mb[k] for k in ti.static(range(9))],
+                                      has_gravity, guo_moments(rho * g[0], rho * g[1], ux, uy),
+                                      source, source_moments)
+                    cx, cy = gradient(psi_f, x, y)
+                    cn = ti.sqrt(cx * cx + cy * cy)
+                    if ti.static(has_reorientation):  # Xu 2017 / thesis eq. 3.12.28-3.12.32
+                        if wet_flag[x, y] != 0 and cn > 1e-12:
+                            t = wet_n[x, y]
+                            d1 = (cx / cn - t[0]) ** 2 + (cy / cn - t[1]) ** 2
+                            d2 = (cx / cn - t[2]) ** 2 + (cy / cn - t[3]) ** 2
+                            first = d1 <= d2
+                            cx = cn * ti.select(first, t[0], t[2])
+                            cy = cn * ti.select(first, t[1], t[3])
+                    if ti.static(has_tension):
+                        a = amplitude(sigma, omega)
+                        for i in ti.static(range(9)):
+                            f[i] += perturbation_i(i, cx, cy, cn, a)
                     for i in ti.static(range(9)):
-                        f[i] += perturbation_i(i, cx, cy, cn, a)
-                for i in ti.static(range(9)):
-                    red = recoloured_red_i(i, f[i], rr, rb, cx, cy, cn, beta, phi_r, phi_b)
-                    dst_r[i, x, y] = red
-                    dst_b[i, x, y] = f[i] - red
+                        red = recoloured_red_i(i, f[i], rr, rb, cx, cy, cn, beta, phi_r, phi_b)
+                        dst_r[i, x, y] = red
+                        dst_b[i, x, y] = f[i] - red
 
         @ti.kernel
         def initialise(dst_r: ti.template(), dst_b: ti.template(), rr: ti.types.ndarray(),
@@ -719,6 +743,8 @@ class ColourGradientSolver:
 
         self._moments, self._collide = moments, collide
         self.solid.from_numpy(mask)
+        if has_solid:
+            wall_pull.from_numpy(pulls_from_solid(mask, nx, ny, self.periodic))
         if open_sides:
             data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
             self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
