@@ -332,31 +332,6 @@ def test_wetting_targets_and_geometric_face_values():
     assert cot[3, 1] == pytest.approx(1.0)  # red is `fluid`: θ_red = θ = 45°
 
 
-def test_only_the_nodes_next_to_a_solid_take_the_wall_pull():
-    """pulls_from_solid flags exactly the fluid nodes with a solid among their 8 sources."""
-    from taichi_flow.lbm.two_phase import pulls_from_solid
-
-    nx, ny = 7, 6
-    mask = np.zeros((nx + 2, ny + 2 + 5), np.int8)  # padded y, as the solver allocates it
-    mask[:nx + 2, 0] = mask[:nx + 2, ny + 1] = 1  # bottom and top walls
-    mask[4, 3] = 1  # a one-node solid box
-    expected = np.zeros_like(mask)
-    for x in range(1, nx + 1):
-        for y in range(1, ny + 1):
-            sources = [mask[(x - ex - 1) % nx + 1, y - ey]
-                       for ex, ey in zip(lattice.EX[1:], lattice.EY[1:], strict=True)]
-            expected[x, y] = mask[x, y] == 0 and any(sources)
-    flags = pulls_from_solid(mask, nx, ny, (True, False))
-    np.testing.assert_array_equal(flags, expected)
-    assert flags[1:nx + 1, 1].all() and flags[1:nx + 1, ny].all()  # next to the walls
-    assert flags[4, 3] == 0 and flags[3:6, 2:5].sum() == 8  # the ring around the box
-    assert flags[1, 3] == 0  # mid-height, away from the box
-    periodic_box = np.zeros_like(mask)
-    periodic_box[1, 3] = 1  # its x − e neighbours wrap to x = nx
-    wrapped = pulls_from_solid(periodic_box, nx, ny, (True, True))
-    assert wrapped[nx, 2:5].all() and wrapped[2, 2:5].all()
-
-
 def test_geometric_wall_value_sits_on_the_wall_line(f64):
     """Free-slip walls at θ = 90° with the Ding & Spelt value imposed on the wall line are mirror
     planes: a half bubble on the wall evolves as the upper half of the whole bubble in a periodic

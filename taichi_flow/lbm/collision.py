@@ -13,16 +13,7 @@ import warnings
 import taichi as ti
 
 from ..controls import constant_or_live
-from .lattice import (
-    CONSERVED_MOMENTS,
-    EX,
-    EY,
-    NON_CONSERVED_MOMENTS,
-    ROW_NORM2,
-    W,
-    non_conserved_moments,
-    transposed_product,
-)
+from .lattice import CONSERVED_MOMENTS, EX, EY, MINV, M, W
 
 
 @ti.func
@@ -33,31 +24,28 @@ def relax_moments(f, s: ti.template(), meq: ti.template(), has_force: ti.templat
     Conserved moments: m = m_eq − m_F/2 (u carries F/2), so Δm = m_F for any rate; the others
     relax, Δm_k = −s_k (m_k − m_eq,k) + (1 − s_k/2) m_F,k + C_k. ``has_force`` False compiles
     no force (m_force is then never read); ``source`` (C) acts on the moments listed in
-    ``source_moments``. Both transforms are the factorised sums of :mod:`.lattice` (57 additions
-    instead of the 98 terms of the two matrix products; 26 % of a two-phase step, measured).
+    ``source_moments``. Unrolled at compile time: zero matrix entries never appear in the code.
     """
-    m = [0.0] * 9
-    values = non_conserved_moments([f[i] for i in ti.static(range(9))])
-    for j in ti.static(range(len(NON_CONSERVED_MOMENTS))):
-        m[NON_CONSERVED_MOMENTS[j]] = values[j]
-    scaled = [0.0] * 9  # Δm_k / |row k|²: M⁻¹ Δm = Mᵀ (Δm_k / |row k|²)
+    delta = [0.0] * 9
     for k in ti.static(range(9)):
-        delta = 0.0
         if ti.static(k in CONSERVED_MOMENTS):
             if ti.static(has_force):
-                delta = m_force[k]
+                delta[k] = m_force[k]
         else:
-            delta = -s[k] * (m[k] - meq[k])
+            m = 0.0
+            for i in ti.static(range(9)):
+                if ti.static(M[k][i] != 0):
+                    m += M[k][i] * f[i]
+            delta[k] = -s[k] * (m - meq[k])
             if ti.static(has_force):
-                delta += (1.0 - 0.5 * s[k]) * m_force[k]
+                delta[k] += (1.0 - 0.5 * s[k]) * m_force[k]
             if ti.static(k in source_moments):
-                delta += source[k]
-        if ti.static(k not in CONSERVED_MOMENTS or has_force):
-            scaled[k] = delta * (1.0 / ROW_NORM2[k])
-    change = transposed_product(scaled)
+                delta[k] += source[k]
     out = f
     for i in ti.static(range(9)):
-        out[i] += change[i]
+        for k in ti.static(range(9)):
+            if ti.static(MINV[i][k] != 0 and (has_force or k not in CONSERVED_MOMENTS)):
+                out[i] += MINV[i][k] * delta[k]
     return out
 
 

@@ -6,8 +6,6 @@ here is plain Python/numpy; kernels unroll these tuples with ``ti.static``, so z
 
 from __future__ import annotations
 
-import warnings
-
 import numpy as np
 
 Q = 9
@@ -41,44 +39,6 @@ MINV = tuple(tuple(float(v) for v in row) for row in _M.T / (_M**2).sum(axis=1))
 
 # Moments a collision conserves: rho, j_x, j_y.
 CONSERVED_MOMENTS = (0, 3, 5)
-NON_CONSERVED_MOMENTS = (1, 2, 4, 6, 7, 8)
-ROW_NORM2 = tuple(int(v) for v in (_M**2).sum(axis=1))  # |row k|², M⁻¹ = Mᵀ diag(1/|row|²)
-
-
-def non_conserved_moments(f) -> tuple:
-    """Rows (e, ε, q_x, q_y, p_xx, p_xy) of M f, sharing the axial and diagonal sums.
-
-    Plain arithmetic (kernels trace it, numpy checks it): 22 additions instead of the 38 terms
-    of the six rows.
-    """
-    axial, diagonal = f[1] + f[2] + f[3] + f[4], f[5] + f[6] + f[7] + f[8]
-    diag_x, diag_y = f[5] - f[6] - f[7] + f[8], f[5] + f[6] - f[7] - f[8]
-    return (2.0 * diagonal - axial - 4.0 * f[0], diagonal - 2.0 * axial + 4.0 * f[0],
-            diag_x - 2.0 * (f[1] - f[3]), diag_y - 2.0 * (f[2] - f[4]),
-            f[1] - f[2] + f[3] - f[4], f[5] - f[6] + f[7] - f[8])
-
-
-def transposed_product(d) -> tuple:
-    """(Mᵀ d)_i for the 9 moment values d (a 0 entry folds away), sharing the sums of the axial and
-    the diagonal columns: with d_k = Δm_k/|row k|² it is M⁻¹ Δm."""
-    rest_axial = d[0] - d[1] - 2.0 * d[2]
-    axial_x, axial_y = d[3] - 2.0 * d[4], d[5] - 2.0 * d[6]
-    rest_diag = d[0] + 2.0 * d[1] + d[2]
-    diag_x, diag_y = d[3] + d[4], d[5] + d[6]
-    return (d[0] - 4.0 * d[1] + 4.0 * d[2],
-            rest_axial + axial_x + d[7], rest_axial + axial_y - d[7],
-            rest_axial - axial_x + d[7], rest_axial - axial_y - d[7],
-            rest_diag + diag_x + diag_y + d[8], rest_diag - diag_x + diag_y - d[8],
-            rest_diag - diag_x - diag_y + d[8], rest_diag + diag_x - diag_y - d[8])
-
-
-_EYE = np.eye(Q)
-if not (np.array_equal(np.array(non_conserved_moments(_EYE)), _M[list(NON_CONSERVED_MOMENTS)])
-        and np.array_equal(np.array(transposed_product(_EYE)), _M.T)):
-    raise AssertionError("factorised D2Q9 moment transforms differ from M")
-# Taichi traces the two transforms into the kernels; it warns about every such call.
-warnings.filterwarnings("ignore", message=r'.*Calling non-taichi function "(\w+\.)?'
-                                          r'(non_conserved_moments|transposed_product)"')
 
 
 def standard_rates(tau: float, s_e: float = 1.4, s_eps: float = 1.4, s_q: float = 1.2) -> tuple:

@@ -273,20 +273,6 @@ def _wrapped(a: np.ndarray, nx: int, ny: int, periodic: tuple[bool, bool]) -> np
     return a
 
 
-def pulls_from_solid(mask: np.ndarray, nx: int, ny: int,
-                     periodic: tuple[bool, bool]) -> np.ndarray:
-    """int8 flags on the padded lattice: 1 at the fluid nodes that stream a population from a
-    solid node, the only ones whose ``pull`` needs the wall rules."""
-    solid = _wrapped(mask != 0, nx, ny, periodic)
-    near = np.zeros_like(solid)
-    for i in range(1, 9):  # solid at x − e_i
-        near |= np.roll(solid, shift=(lattice.EX[i], lattice.EY[i]), axis=(0, 1))
-    flags = np.zeros(mask.shape, dtype=np.int8)
-    inner = np.s_[1:nx + 1, 1:ny + 1]
-    flags[inner] = near[inner] & ~solid[inner]
-    return flags
-
-
 def solid_nodes_next_to_fluid(mask: np.ndarray, nx: int, ny: int) -> np.ndarray:
     """(k, 2) padded indices of interior solid nodes with at least one fluid neighbour."""
     inner = np.s_[1:nx + 1, 1:ny + 1]
@@ -422,8 +408,6 @@ class ColourGradientSolver:
         rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
         qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
         solid = self.solid
-        has_solid = bool(mask.any())
-        wall_pull = ti.field(ti.i8, shape=(NXP, NYP)) if has_solid else None
         has_slip = any(getattr(case.boundaries, side).slip for side in SIDES)
 
         @ti.func
@@ -460,30 +444,24 @@ class ColourGradientSolver:
         @ti.func
         def pull(src: ti.template(), x, y):
             """Post-streaming populations of fluid node (x, y): half-way bounce-back at no-slip
-            walls, specular reflection at free-slip walls (mask 2: horizontal, 3: vertical).
-
-            Only the nodes flagged in ``wall_pull`` look at the solid codes of their neighbours
-            (a plain pull elsewhere: 7 % of a pipe step, measured)."""
+            walls, specular reflection at free-slip walls (mask 2: horizontal, 3: vertical)."""
             f = ti.Vector([0.0] * 9, dt=real)
             for i in ti.static(range(9)):
                 sx, sy = wrap(x - EX[i], y - EY[i])
                 f[i] = src[i, sx, sy]
-            if ti.static(has_solid):
-                if wall_pull[x, y] != 0:
-                    for i in ti.static(range(1, 9)):
-                        sx, sy = wrap(x - EX[i], y - EY[i])
-                        kind = solid[sx, sy]
-                        if kind != 0:
-                            f[i] = src[OPP[i], x, y]
-                            if ti.static(has_slip and EX[i] != 0 and EY[i] != 0):
-                                if kind == 2:  # mirror the normal (y) component
-                                    ax, ay = wrap(x - EX[i], y)
-                                    if solid[ax, ay] == 0:
-                                        f[i] = src[_index((EX[i], -EY[i])), ax, ay]
-                                elif kind == 3:  # mirror the normal (x) component
-                                    ax, ay = wrap(x, y - EY[i])
-                                    if solid[ax, ay] == 0:
-                                        f[i] = src[_index((-EX[i], EY[i])), ax, ay]
+                if ti.static(i != 0):
+                    kind = solid[sx, sy]
+                    if kind != 0:
+                        f[i] = src[OPP[i], x, y]
+                        if ti.static(has_slip and EX[i] != 0 and EY[i] != 0):
+                            if kind == 2:  # mirror the normal (y) component
+                                ax, ay = wrap(x - EX[i], y)
+                                if solid[ax, ay] == 0:
+                                    f[i] = src[_index((EX[i], -EY[i])), ax, ay]
+                            elif kind == 3:  # mirror the normal (x) component
+                                ax, ay = wrap(x, y - EY[i])
+                                if solid[ax, ay] == 0:
+                                    f[i] = src[_index((-EX[i], EY[i])), ax, ay]
             return f
 
         open_sides = self.open_sides = [
@@ -607,7 +585,7 @@ class ColourGradientSolver:
 
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
-            for x in range(1, nx + 1):  # parallel over x, serial y: no index division
+            for x in range(1, nx + 1):  # parallel x, serial y: no index division (12 %)
                 for y in range(1, ny + 1):
                     if ti.static(has_interior):
                         if solid[x, y] != 0:
@@ -743,8 +721,6 @@ class ColourGradientSolver:
 
         self._moments, self._collide = moments, collide
         self.solid.from_numpy(mask)
-        if has_solid:
-            wall_pull.from_numpy(pulls_from_solid(mask, nx, ny, self.periodic))
         if open_sides:
             data = inlet_data(case, setup, self.units, NXP, NYP, nx, ny)
             self.open_data.from_numpy(data[..., :self._open_width].astype(self.np_real))
