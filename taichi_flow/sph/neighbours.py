@@ -118,26 +118,30 @@ class CellGrid:
 
         @ti.func
         def pair_range(i, xi, k0, k1, pair_fn: ti.template(), acc: ti.template()):
+            """The candidates k0..k1 of one row of cells; ``xi`` is x_i already moved to the
+            periodic image that faces them."""
             for k in range(k0, k1):
                 j = order[k]
                 xij = xi - x[j]
-                if ti.static(px):
-                    xij[0] -= lx * ti.round(xij[0] / lx)
-                if ti.static(py):
-                    xij[1] -= ly * ti.round(xij[1] / ly)
                 r2 = xij.dot(xij)
                 if r2 < support2:
                     pair_fn(i, j, xij, ti.sqrt(r2), acc)
 
         @ti.func
         def for_each_neighbour(i, pair_fn: ti.template(), acc: ti.template()):
-            """Call pair_fn(i, j, x_ij, r_ij, acc) for every j with r_ij < κh (j = i included)."""
+            """Call pair_fn(i, j, x_ij, r_ij, acc) for every j with r_ij < κh (j = i included).
+
+            Periodic axes: x_ij is the minimum image, by shifting x_i once per range of wrapped
+            cells (±L) rather than rounding x_ij per candidate (ti.round is a libm call here:
+            24 % of a periodic-pipe step, measured)."""
             xi = x[i]
             cx, cy = cell_coord(xi)
             for dy in ti.static(range(-R, R + 1)):
                 row = cy + dy
                 inside = True
-                if ti.static(py):
+                x_row = xi
+                if ti.static(py):  # rows across the bottom / top frontier: x_i ± L_y
+                    x_row[1] += ti.select(row < 0, ly, ti.select(row >= ncy, -ly, 0.0))
                     row = (row + ncy) % ncy
                 else:
                     inside = 0 <= row < ncy
@@ -145,12 +149,14 @@ class CellGrid:
                     base = row * ncx
                     first = ti.max(cx - R, 0)
                     last = ti.min(cx + R, ncx - 1)
-                    pair_range(i, xi, start[base + first], start[base + last + 1], pair_fn, acc)
+                    pair_range(i, x_row, start[base + first], start[base + last + 1], pair_fn,
+                               acc)
                     if ti.static(px):  # cells across the periodic x frontier (empty ranges if none)
-                        lo_first = ti.min(ncx + cx - R, ncx)
-                        pair_range(i, xi, start[base + lo_first], start[base + ncx], pair_fn,
-                                   acc)
-                        hi_last = ti.max(cx + R - ncx, -1)
-                        pair_range(i, xi, start[base], start[base + hi_last + 1], pair_fn, acc)
+                        lo_first = ti.min(ncx + cx - R, ncx)  # the right end, seen at x_i + L_x
+                        pair_range(i, x_row + ti.Vector([lx, 0.0]), start[base + lo_first],
+                                   start[base + ncx], pair_fn, acc)
+                        hi_last = ti.max(cx + R - ncx, -1)  # the left end, seen at x_i − L_x
+                        pair_range(i, x_row - ti.Vector([lx, 0.0]), start[base],
+                                   start[base + hi_last + 1], pair_fn, acc)
 
         return for_each_neighbour
