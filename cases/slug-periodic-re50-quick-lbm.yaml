@@ -7,7 +7,7 @@
 name: slug-periodic-re50-quick-lbm
 description: README main job - the Re 50 periodic pipe at reduced resolution (40 nodes across) for 10 s
 method: lbm
-backend: {precision: f32}
+backend: {precision: f32, threads: 1}   # serial loops: 0.51 ms a step, two threads 0.59-0.90 (12-24)
 domain: {size: [0.6, 0.1]}
 fluid: {density: 5.0, viscosity: 0.0015811}        # liquid, mu_l = 0.007906 Pa s
 second_fluid:

@@ -72,6 +72,14 @@ def info() -> BackendInfo:
     return _info
 
 
+def serial_loops() -> bool:
+    """True on a one-thread CPU run: kernels then run their loops on the calling thread
+    (``ti.loop_config(serialize=True)``) rather than through Taichi's thread pool, whose
+    hand-off costs 50-75 µs per parallel loop on this project's 2-core hosts even with one
+    worker (measured, 2026-12-24) — a third of a 240 × 40 two-phase LBM step."""
+    return _info is not None and not _info.on_gpu and _info.threads == 1
+
+
 def synchronize() -> None:
     """Wait for every launched kernel (GPU launches are asynchronous): timings read after it."""
     ti.sync()

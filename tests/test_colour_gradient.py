@@ -614,3 +614,27 @@ def test_a_mirror_symmetric_pipe_stays_mirror_symmetric(f64):
     np.testing.assert_allclose(lf["rho_r"][:, ::-1] + lf["rho_b"][:, ::-1],
                                lf["rho_r"] + lf["rho_b"], rtol=1e-12)
     np.testing.assert_allclose(-lf["uy"][:, ::-1], lf["uy"], rtol=0, atol=1e-13)
+
+
+@pytest.mark.parametrize("case_file, resolution", [
+    ("slug-periodic-re50-lbm.yaml", 20), ("capillary-rise-lbm.yaml", 18),
+    ("slug-inlet-outlet-re312-lbm.yaml", 20), ("cavity-re100-lbm.yaml", 20)])
+def test_one_thread_runs_the_loops_serially_with_the_parallel_result(case_file, resolution):
+    """backend.threads = 1 compiles every lattice loop serialised (no thread-pool hand-off,
+    backend.serial_loops); each node's update is independent of the loop order, so the fields
+    equal the thread-pool run's to round-off (LLVM contracts the two loop forms differently):
+    walls, solid boxes, inlet/outlet, single phase."""
+    from taichi_flow import backend
+    from taichi_flow.config import load_case
+    from taichi_flow.simulation import make_solver
+
+    def fields(threads):
+        backend.init(arch="cpu", precision="f64", threads=threads)
+        assert backend.serial_loops() == (threads == 1)
+        solver = make_solver(load_case(f"cases/{case_file}", [f"lbm.resolution={resolution}"]))
+        solver.step(40)
+        return solver.lattice_fields()
+
+    serial, parallel = fields(1), fields(2)
+    for name in ("ux", "uy", "rho"):
+        np.testing.assert_allclose(serial[name], parallel[name], rtol=1e-9, atol=1e-14)

@@ -5,8 +5,10 @@ import math
 import numpy as np
 import pytest
 import taichi as ti
-from conftest import sph_case
+from conftest import CASES, sph_case
 
+from taichi_flow import backend
+from taichi_flow.config import load_case
 from taichi_flow.config.sph_params import derive_sph, sound_speed_terms
 from taichi_flow.geometry import FLUID
 from taichi_flow.sph.kernels import (
@@ -378,3 +380,21 @@ def test_run_keeps_its_largest_acceleration_against_the_force_limit(f64):
     solver.step(1)
     problem = solver.stability_problem()
     assert problem is not None and "eq. 2.6.5" in problem and "step 3" in problem
+
+
+def test_one_thread_runs_the_particle_loops_serially_with_the_parallel_result():
+    """backend.threads = 1 serialises the grid build and every particle pass (no thread-pool
+    hand-off, backend.serial_loops): the same flow as the thread-pool run to round-off (the
+    order of the particles inside a cell, and so of the sums, may differ)."""
+    from taichi_flow.sph.solver import SPHSolver
+
+    def velocities(threads):
+        backend.init(arch="cpu", precision="f64", threads=threads)
+        assert backend.serial_loops() == (threads == 1)
+        solver = SPHSolver(load_case(CASES / "slug-periodic-re50-quick-sph.yaml",
+                                     ["sph.resolution=12"]))
+        solver.step(30)
+        order = np.argsort(solver.state.numpy("pid"))
+        return solver.state.numpy("u")[order]
+
+    np.testing.assert_allclose(velocities(1), velocities(2), rtol=0, atol=1e-10)

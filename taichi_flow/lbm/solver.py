@@ -109,6 +109,7 @@ class LBMSolver:
         self.uy = ti.field(real, shape=(NXP, NYP))
         self._cur = 0
         rho_f, ux_f, uy_f = self.rho, self.ux, self.uy
+        serial = backend.serial_loops()  # one CPU thread: no thread-pool hand-off per loop
         EX, EY = lattice.EX, lattice.EY
 
         @ti.func
@@ -138,6 +139,7 @@ class LBMSolver:
 
             The bottom/top nodes are done with their column, while its cache lines are hot.
             """
+            ti.loop_config(serialize=serial)
             for x in range(1, NX - 1):
                 for y in range(1, NY - 1):
                     f = ti.Vector([src[i, x - EX[i], y - EY[i]] for i in ti.static(range(9))])
@@ -149,6 +151,7 @@ class LBMSolver:
         @ti.func
         def side_columns(src, dst, macro: ti.template()):
             """The left and right columns (x = 0, NX-1), corners included."""
+            ti.loop_config(serialize=serial)
             for k in range(2 * NY):
                 x, y = 0, k
                 if k >= NY:
@@ -169,6 +172,7 @@ class LBMSolver:
 
         @ti.kernel
         def macroscopic(src: ti.template()):
+            ti.loop_config(serialize=serial)
             for x, y in ti.ndrange(NX, NY):
                 if not is_solid(x, y):
                     rho, ux, uy = moments(ti.Vector([src[i, x, y] for i in ti.static(range(9))]))

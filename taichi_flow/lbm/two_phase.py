@@ -408,6 +408,7 @@ class ColourGradientSolver:
         rho_r_f, rho_b_f, ux_f, uy_f, psi_f = (self.fields[n] for n in names[:5])
         qx_f, qy_f = (self.fields["qx"], self.fields["qy"]) if hermite else (None, None)
         solid = self.solid
+        serial = backend.serial_loops()  # one CPU thread: no thread-pool hand-off per loop
         has_slip = any(getattr(case.boundaries, side).slip for side in SIDES)
 
         @ti.func
@@ -585,6 +586,7 @@ class ColourGradientSolver:
 
         @ti.kernel
         def moments(src_r: ti.template(), src_b: ti.template()):
+            ti.loop_config(serialize=serial)
             for x in range(1, nx + 1):  # parallel x, serial y: no index division (12 %)
                 for y in range(1, ny + 1):
                     if ti.static(has_interior):
@@ -612,12 +614,14 @@ class ColourGradientSolver:
                         qx_f[x, y] = qf * ux
                         qy_f[x, y] = qf * uy
             if ti.static(has_interior):  # before the ring, whose periodic copies read them
+                ti.loop_config(serialize=serial)
                 for k in range(n_boundary_solids):
                     p = boundary_solids_f[k]
                     psi_f[p[0], p[1]] = solid_psi(p[0], p[1])
                     if ti.static(hermite):
                         qx_f[p[0], p[1]] = 0.0
                         qy_f[p[0], p[1]] = 0.0
+            ti.loop_config(serialize=serial)
             for k in range(2 * (NX + NY)):  # ghost ring
                 x, y = 0, 0
                 if k < NX:
@@ -644,6 +648,7 @@ class ColourGradientSolver:
         @ti.kernel
         def collide(src_r: ti.template(), src_b: ti.template(), dst_r: ti.template(),
                     dst_b: ti.template()):
+            ti.loop_config(serialize=serial)
             for x in range(1, nx + 1):
                 for y in range(1, ny + 1):
                     if ti.static(has_interior):

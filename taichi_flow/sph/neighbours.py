@@ -14,6 +14,8 @@ import math
 
 import taichi as ti
 
+from .. import backend
+
 
 class CellGrid:
     """Cell lists over ``lo``..``hi`` for up to ``capacity`` particles at positions ``x``."""
@@ -75,17 +77,21 @@ class CellGrid:
         pcell, slot, order = self.particle_cell, self.slot, self.order
         ncells, ncx, block, nblocks = self.ncells, self.ncx, self.block, self.nblocks
         cell_coord = self._cell_coord()
+        serial = backend.serial_loops()  # one CPU thread: no thread-pool hand-off per loop
 
         @ti.func
         def build_cells(n):
             """Counting sort of particles 0..n-1 by cell: cell_start, order (Green 2008)."""
+            ti.loop_config(serialize=serial)
             for c in range(ncells):
                 count[c] = 0
+            ti.loop_config(serialize=serial)
             for i in range(n):
                 cx, cy = cell_coord(x[i])
                 c = cy * ncx + cx
                 pcell[i] = c
                 slot[i] = ti.atomic_add(count[c], 1)
+            ti.loop_config(serialize=serial)
             for b in range(nblocks):  # exclusive scan inside each block, in parallel
                 s = 0
                 for c in range(b * block, ti.min((b + 1) * block, ncells)):
@@ -100,8 +106,10 @@ class CellGrid:
                     block_offset[k] = s
                     s += t
                 start[ncells] = s
+            ti.loop_config(serialize=serial)
             for c in range(ncells):
                 start[c] += block_offset[c // block]
+            ti.loop_config(serialize=serial)
             for i in range(n):
                 order[start[pcell[i]] + slot[i]] = i
 

@@ -164,9 +164,11 @@ class SPHSolver:
         self._max_acc2 = max_acc2 = ti.field(real, shape=())
 
         mass_fluid = setup.mass
+        serial = backend.serial_loops()  # one CPU thread: no thread-pool hand-off per loop
 
         @ti.func
         def density_loop(n):
+            ti.loop_config(serialize=serial)
             for i in range(n):
                 if kind[i] == FLUID:
                     if ti.static(summation):
@@ -209,6 +211,7 @@ class SPHSolver:
 
         @ti.func
         def wall_loop(n):
+            ti.loop_config(serialize=serial)
             for i in range(n):
                 if kind[i] != FLUID:
                     boundary_update(i)
@@ -219,12 +222,15 @@ class SPHSolver:
         @ti.func
         def force_loop(n):
             if ti.static(has_tension):
+                ti.loop_config(serialize=serial)
                 for i in range(n):
                     capillary(i)
             if ti.static(corrected):
+                ti.loop_config(serialize=serial)
                 for i in range(n):
                     if kind[i] == FLUID:
                         L[i] = correction(i)
+            ti.loop_config(serialize=serial)
             for i in range(n):
                 if kind[i] == FLUID:
                     acc, rate, count, background = accelerations(i)
@@ -239,9 +245,11 @@ class SPHSolver:
         @ti.func
         def integrate_loop(n, dt, first, damping):
             if ti.static(shifting):  # δr at x^n for every particle, before any of them moves
+                ti.loop_config(serialize=serial)
                 for i in range(n):
                     if kind[i] == FLUID:
                         shift[i] = displacement(i, dt)
+            ti.loop_config(serialize=serial)
             for i in range(n):
                 if kind[i] == FLUID:
                     leapfrog(i, dt, first, damping)
