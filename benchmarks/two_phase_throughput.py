@@ -9,6 +9,7 @@ Single-phase scenes never reach this solver (no second fluid: the single-phase L
 see benchmarks/lbm_throughput.py).
 
     python benchmarks/two_phase_throughput.py [--sizes 512 1024] [--precisions f32 f64]
+                                              [--threads 1 2]
 """
 
 
@@ -26,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "two_phase_throughput.md"
 
 
-def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
+def one_pass(precision: str, sizes: list[int], repeats: int, threads: int | None) -> list[dict]:
     import taichi as ti
 
     from taichi_flow import backend
@@ -34,7 +35,7 @@ def one_pass(precision: str, sizes: list[int], repeats: int) -> list[dict]:
     from taichi_flow.lbm import roofline
     from taichi_flow.lbm.two_phase import ColourGradientSolver
 
-    info = backend.init(arch="cpu", precision=precision)
+    info = backend.init(arch="cpu", precision=precision, threads=threads)
     rows = []
     for n in sizes:
         case = case_from_dict({
@@ -78,26 +79,32 @@ def main() -> None:
     p.add_argument("--sizes", type=int, nargs="+", default=[512, 1024])
     p.add_argument("--precisions", nargs="+", default=["f32", "f64"])
     p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--threads", type=int, nargs="+", default=[0], help=(
+        "Taichi CPU threads, one process each (0: all cores; 1 runs the loops serialised)"))
     p.add_argument("--pass", dest="one", default=None, help=argparse.SUPPRESS)
     args = p.parse_args()
     if args.one:
-        print("JSON" + json.dumps(one_pass(args.one, args.sizes, args.repeats)))
+        threads = args.threads[0] or None
+        print("JSON" + json.dumps(one_pass(args.one, args.sizes, args.repeats, threads)))
         return
     rows = []
     for prec in args.precisions:
-        out = subprocess.run([sys.executable, __file__, "--pass", prec, "--sizes",
-                              *map(str, args.sizes), "--repeats", str(args.repeats)],
-                             capture_output=True, text=True, check=True).stdout
-        for line in out.splitlines():
-            if line.startswith("JSON"):
-                rows += json.loads(line[4:])
-            else:
-                print(line)
+        for threads in args.threads:
+            out = subprocess.run([sys.executable, __file__, "--pass", prec, "--sizes",
+                                  *map(str, args.sizes), "--repeats", str(args.repeats),
+                                  "--threads", str(threads)],
+                                 capture_output=True, text=True, check=True).stdout
+            for line in out.splitlines():
+                if line.startswith("JSON"):
+                    rows += json.loads(line[4:])
+                else:
+                    print(line)
     lines = ["# Two-phase colour-gradient LBM throughput vs its memory roofline\n",
              f"- date {time.strftime('%Y-%m-%d %H:%M')}, "
              f"{platform.processor() or platform.machine()}, command "
              "`python benchmarks/two_phase_throughput.py --sizes "
-             f"{' '.join(map(str, args.sizes))} --precisions {' '.join(args.precisions)}`",
+             f"{' '.join(map(str, args.sizes))} --precisions {' '.join(args.precisions)} "
+             f"--threads {' '.join(map(str, args.threads))}`",
              f"- roofline = copy bandwidth / ({rows[0]['values']} values × bytes per value): both "
              "population sets read and written plus the colour field; medians of "
              f"{args.repeats} repeats, bandwidth measured in the same process.", "",
