@@ -19,22 +19,20 @@ from pathlib import Path
 
 import numpy as np
 
-from taichi_flow.analysis.slugs import periodogram
+from taichi_flow.analysis.slugs import periodogram, uniform_samples
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "slug-spectrum.md"
 
 
 def uniform_holdup(run: Path, start: float) -> tuple[np.ndarray, float]:
-    """The probe holdup from ``start`` on, resampled on a uniform grid; and its step."""
+    """The probe holdup from ``start`` on, resampled on a uniform grid (analysis.slugs); and its
+    step."""
     with open(run / "slug_samples.csv") as f:
         rows = [(float(r["time"]), float(r["holdup_probe"])) for r in csv.DictReader(f)]
     t, h = np.array(rows).T
     keep = t >= start
-    t, h = t[keep], h[keep]
-    dt = float(np.median(np.diff(t)))
-    grid = np.arange(t[0], t[-1] + 0.5 * dt, dt)
-    return np.interp(grid, t, h), dt
+    return uniform_samples(t[keep], h[keep])  # as summary.json's slug_frequency_hz does
 
 
 def peak(freq: np.ndarray, power: np.ndarray) -> float:

@@ -266,10 +266,8 @@ class SlugMonitor:
 
     def _periodogram(self):
         keep = self._window()
-        t = np.array(self.times)[keep]
-        uniform = np.linspace(t[0], t[-1], len(t))
-        return periodogram(np.interp(uniform, t, self.probe_series()[keep]),
-                           uniform[1] - uniform[0])
+        return periodogram(*uniform_samples(np.array(self.times)[keep],
+                                            self.probe_series()[keep]))
 
     def write_plots(self, path) -> None:
         """Holdup time series, periodogram and space–time diagram of the holdup."""
@@ -310,6 +308,13 @@ class SlugMonitor:
         ax.set_ylabel("t [s]")
         ax.set_title("space–time diagram of the holdup (slugs are stripes; slope = speed)")
         fig.savefig(path, dpi=110)
+
+
+def uniform_samples(t: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, float]:
+    """``values`` sampled at times ``t`` (nearly uniform), interpolated onto as many uniformly
+    spaced times over the same span; and that spacing."""
+    uniform = np.linspace(t[0], t[-1], len(t))
+    return np.interp(uniform, t, values), float(uniform[1] - uniform[0])
 
 
 def periodogram(signal: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
