@@ -133,18 +133,52 @@ def test_neighbour_search_matches_brute_force(f64, periodic, cells):
         pos[20:30, 1] = lengths[1] + 0.1 * rng.random(10)  # outside the grid: clamped cells
     state = ParticleState(n, ti.f64)
     state.load(x=pos, pid=np.arange(n, dtype=np.int32))
-    grid = CellGrid(state.x, n, (0.0, 0.0), lengths, support, periodic, cells)
+    grid = CellGrid(state.x, n, (0.0, 0.0), lengths, support, periodic, cells, max_neighbours=n)
     expected = _brute_force(pos, support, lengths, periodic)
     for got, want in zip(_neighbour_probe(grid, state.x, n), expected, strict=True):
         assert np.array_equal(got, want)
     # after reordering into cell order the same sets are found (ids mapped through pid)
-    grid.build(n)
+    grid.sort(n)
     state.reorder(grid.order)
     pid = state.numpy("pid")
     assert sorted(pid) == list(range(n))
     count, _, _ = _neighbour_probe(grid, state.x, n)
     assert np.array_equal(count, expected[0][pid])
     assert np.allclose(state.numpy("x"), pos[pid])
+
+
+def test_neighbour_list_reports_more_neighbours_than_slots(f64):
+    """A particle with more neighbours than its list holds keeps the first slots and raises
+    most_neighbours to its true count, which the solver's stability check names."""
+    from taichi_flow.sph.neighbours import CellGrid
+    from taichi_flow.sph.state import ParticleState
+
+    rng = np.random.default_rng(11)
+    n, lengths, support = 400, (1.0, 1.0), 0.15
+    pos = rng.random((n, 2))
+    state = ParticleState(n, ti.f64)
+    state.load(x=pos, pid=np.arange(n, dtype=np.int32))
+    grid = CellGrid(state.x, n, (0.0, 0.0), lengths, support, (True, True), 2, max_neighbours=8)
+    expected = _brute_force(pos, support, lengths, (True, True))[0]
+    count, _, _ = _neighbour_probe(grid, state.x, n)
+    assert expected.max() > 8
+    assert np.array_equal(count, np.minimum(expected, 8))
+    assert grid.most_neighbours[None] == expected.max()
+
+    solver = _periodic_solver()
+    solver.step(1)
+    slots = solver.neighbour_slots
+    assert slots == 98  # 2 × the 49 lattice sites within κh = 4Δp
+    assert 45 <= solver.grid.most_neighbours[None] <= 49
+    assert solver.stability_problem() is None
+    st = solver.state
+    x = st.numpy("x")
+    x[:slots + 1] = 0.5 + rng.uniform(0, 0.1 * solver.setup.dp, (slots + 1, 2))  # a clump
+    st.load(x=x, u=st.numpy("u"), v_half=st.numpy("v_half"), m=st.numpy("m"),
+            kind=st.numpy("kind"), pid=st.numpy("pid"))
+    solver.step(1)
+    problem = solver.stability_problem()
+    assert f"more than its {slots} list slots" in problem and "sph.neighbour_capacity" in problem
 
 
 def test_periodic_grid_needs_enough_cells(f64):

@@ -339,6 +339,10 @@ class SPH(Strict):
         "once). Steadier band count, but a larger heavy inlet error in the §4.2 check "
         "(benchmarks/results/inlet-outlet-check-sph.md), so off by default"))
     cells_per_support: int = Field(2, ge=1, le=3, description="neighbour-grid cells per κh")
+    neighbour_capacity: float = Field(
+        2.0, ge=1.2, le=10.0,
+        description="slots of the per-step neighbour list, in units of the start lattice's "
+        "neighbour count (a run whose particles clump beyond it stops with a diagnosis)")
     reorder_interval: int = Field(25, ge=1, description="steps between memory reorders")
     check_interval: int = Field(200, ge=1, description="steps between stability checks")
     max_mach: float = Field(0.5, gt=0, le=2.0, description="instability stop: max|u|/c")

@@ -82,6 +82,14 @@ def lattice_number_density(name: str, h_over_dp: float) -> float:
     return float(kernel_value(name, np.hypot(i, j), h_over_dp).sum())
 
 
+def lattice_neighbours(support_over_dp: float) -> int:
+    """Sites of an infinite square lattice within κh of one of them, itself and those at exactly
+    κh included (49 for κh = 4Δp): the neighbour count of a particle on the start lattice."""
+    reach = int(math.ceil(support_over_dp))
+    i, j = np.meshgrid(np.arange(-reach, reach + 1), np.arange(-reach, reach + 1))
+    return int(np.count_nonzero(i * i + j * j <= support_over_dp**2 * (1 + 1e-9)))
+
+
 def lattice_interface_delta(name: str, h_over_dp: float) -> float:
     """|n| Δp of the HA colour normal (sph/surface_tension.py) at a particle next to a flat
     interface between two rows of an infinite square lattice: Σ_{b beyond} F(r_ab) y_ab / Θ Δp²,

@@ -1,13 +1,13 @@
 """SPHSolver: weakly compressible Hu & Adams SPH on the solver protocol of shared/DESIGN.md.
 
-One kernel launch per time step runs, as sequential parallel loops: the cell-grid build, the
-number density and EOS of the fluid, the wall (ghost) extrapolation, the optional gradient
-correction, the pair forces and the leapfrog update (with sph.viscous_time_stepping: rkl2, the
-RKL2 viscous stages of sph/viscous_stepping.py run as launches of their own between the other
-forces and the leapfrog). Every ``sph.reorder_interval`` steps the
-particles are permuted into cell order. Options a case does not use (continuity equation,
-δ-SPH, artificial viscosity, gradient correction, Adami wall pressure, periodic axes, gravity,
-transport velocity) are compile-time switches.
+One kernel launch per time step runs, as sequential parallel loops: the cell-grid build and
+neighbour list (sph/neighbours.py), the number density and EOS of the fluid, the wall (ghost)
+extrapolation, the optional gradient correction, the pair forces and the leapfrog update (with
+sph.viscous_time_stepping: rkl2, the RKL2 viscous stages of sph/viscous_stepping.py run as
+launches of their own between the other forces and the leapfrog). Every
+``sph.reorder_interval`` steps the particles are permuted into cell order. Options a case does
+not use (continuity equation, δ-SPH, artificial viscosity, gradient correction, Adami wall
+pressure, periodic axes, gravity, transport velocity) are compile-time switches.
 """
 
 import math
@@ -34,7 +34,7 @@ from .buffers import BufferPool, make_buffer_motion, make_outlet_update
 from .corrections import make_gradient_correction
 from .density import make_eos, make_number_density, tait_density
 from .integrator import make_leapfrog
-from .kernels import make_kernel
+from .kernels import lattice_neighbours, make_kernel
 from .momentum import make_accelerations
 from .neighbours import CellGrid
 from .shifting import make_shifting
@@ -119,8 +119,10 @@ class SPHSolver:
                       if getattr(b, side).type == "open" else 0.0 for side in sides]
             lo.append(a - margin[0])
             hi.append(bnd + margin[1])
+        self.neighbour_slots = math.ceil(s.neighbour_capacity
+                                         * lattice_neighbours(setup.support / setup.dp))
         self.grid = grid = CellGrid(st.x, capacity, lo, hi, setup.support, periodic,
-                                    s.cells_per_support)
+                                    s.cells_per_support, self.neighbour_slots)
 
         W, F = make_kernel(s.kernel, setup.h)
         eos, inverse_eos = make_eos(setup.B, setup.rho0, setup.gamma, setup.p0,
@@ -422,7 +424,7 @@ class SPHSolver:
         relax = math.exp(-self.dt / (0.1 * settle)) if settle > 0 else 1.0
         for _ in range(n):
             if self.steps % reorder == 0:
-                self.grid.build(self.state.n)
+                self.grid.sort(self.state.n)
                 self.state.reorder(self.grid.order)
             damping = relax if self.steps * self.dt < settle else 1.0
             self._advance(self.state.n, self.dt, int(self.steps == 0), damping)
@@ -536,6 +538,7 @@ class SPHSolver:
                    if self.two_phase else {}),
                 **(self._buffer_diagnostics(d) if self.pool is not None else {}),
                 "mean_neighbours": float(d["neighbours"][fluid].mean()) if self.steps else None,
+                "max_neighbours": int(self.grid.most_neighbours[None]) if self.steps else None,
                 "max_acceleration": self.max_acceleration,
                 "dt_force_ratio": self.force_dt_ratio(self.max_acceleration),
                 "front_x": float(d["x"][fluid][:, 0].max()) + 0.5 * self.setup.dp
@@ -581,6 +584,13 @@ class SPHSolver:
         where = f"step {self.steps} (t = {self.time:.6g} s)"
         knobs = (f"Δt = {self.dt:.4g} s, c = {self.setup.c:.4g} m/s, h = {self.setup.h:.4g} m; "
                  "raise sph.resolution, sph.sound_speed or sph.artificial_viscosity")
+        most = int(self.grid.most_neighbours[None])
+        if most > self.neighbour_slots:
+            return (f"a particle had {most} neighbours within κh by {where}, more than its "
+                    f"{self.neighbour_slots} list slots (sph.neighbour_capacity = "
+                    f"{s.neighbour_capacity} × the start lattice's "
+                    f"{lattice_neighbours(self.setup.support / self.setup.dp)}): the particles "
+                    f"clumped; {knobs}, or raise sph.neighbour_capacity")
         if self.pool is not None and self.pool.overflow[None] > 0:
             return (f"the particle pool ({self.state.capacity} = initial count + "
                     f"sph.buffer_capacity × the fluid and buffer particles) is full at "
@@ -635,4 +645,5 @@ class SPHSolver:
                     "sound_speed_phase": list(s.c_phase), "mass_phase": list(s.mass_phase),
                     "mu_phase": list(s.mu_phase)} if self.two_phase else {}),
                 "grid_cells": [self.grid.ncx, self.grid.ncy],
+                "neighbour_slots": self.neighbour_slots,
                 "sides": {side: getattr(self.case.boundaries, side).type for side in SIDES}}
