@@ -5,10 +5,12 @@ Solver state: every Taichi field reachable from the solver's attributes (backend
 populations, particles, neighbour grid, accumulators) plus its host counters
 (``solver.host_state()``); a field held only by a kernel's closure is not saved, so such fields
 must be per-step scratch or fixed geometry (today: the RKL2 stage buffers, the LBM solid-node
-list), which tests/test_checkpoint.py checks by resuming bit for bit. Run state: what
-the run loop carries (diagnostics history, averaging windows, the writers' file lists) as JSON,
-and its arrays. The file is written next to itself and renamed, so a run killed while writing
-keeps the previous checkpoint.
+list, the SPH neighbour list), which tests/test_checkpoint.py checks by resuming bit for bit.
+Fields a solver names in ``checkpoint_optional`` may be absent (added after the checkpoint was
+written, e.g. the SPH grid's run maximum of the neighbour count): they keep their start value.
+Run state: what the run loop carries (diagnostics history, averaging windows, the writers' file
+lists) as JSON, and its arrays. The file is written next to itself and renamed, so a run killed
+while writing keeps the previous checkpoint.
 """
 
 from __future__ import annotations
@@ -88,7 +90,8 @@ def restore(solver, checkpoint: Checkpoint) -> None:
         raise CheckpointError(f"the checkpoint was written with backend.precision = "
                               f"{checkpoint.meta['precision']}, this run uses {precision}")
     fields = backend.device_fields(solver)
-    missing = sorted(set(fields) - set(checkpoint.device))
+    optional = set(getattr(solver, "checkpoint_optional", ()))  # newer than the checkpoint
+    missing = sorted(set(fields) - set(checkpoint.device) - optional)
     extra = sorted(set(checkpoint.device) - set(fields))
     if missing or extra:
         raise CheckpointError("the checkpoint does not fit this case's solver: "
@@ -96,6 +99,8 @@ def restore(solver, checkpoint: Checkpoint) -> None:
                                           (("fields it lacks", missing),
                                            ("fields the solver lacks", extra)) if names))
     for path, f in fields.items():
+        if path not in checkpoint.device:  # an optional field: keeps the solver's start value
+            continue
         values, shape = checkpoint.device[path], backend.field_array_shape(f)
         if values.shape != shape:
             raise CheckpointError(f"checkpoint field {path} has shape {values.shape}, the "

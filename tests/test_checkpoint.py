@@ -130,6 +130,29 @@ def test_checkpoint_holds_the_solver_fields_and_the_run_state(runs):
     assert all(not Path(p).is_absolute() for p in meta["frames"]["files"])
 
 
+def test_checkpoint_without_a_newer_optional_field_restores(f64):
+    """An SPH checkpoint written before grid.most_neighbours existed still resumes; a missing
+    field the solver does not name optional is refused."""
+    from dataclasses import replace
+
+    from taichi_flow import checkpoint
+    from taichi_flow.simulation import make_solver
+
+    case = _case("inlet-outlet-check-sph.yaml", ["sph.resolution=16"])
+    solver = make_solver(case)
+    solver.step(2)
+    saved = checkpoint.capture(solver, {})
+    old = replace(saved, device={k: v for k, v in saved.device.items()
+                                 if k != "grid.most_neighbours"})
+    again = make_solver(case)
+    checkpoint.restore(again, old)
+    assert np.array_equal(again.state.x.to_numpy(), solver.state.x.to_numpy())
+    assert again.steps == solver.steps
+    del old.device["state.x"]
+    with pytest.raises(CheckpointError, match="fields it lacks: state.x"):
+        checkpoint.restore(make_solver(case), old)
+
+
 class Killed(RuntimeError):
     pass
 

@@ -119,6 +119,8 @@ class SPHSolver:
                       if getattr(b, side).type == "open" else 0.0 for side in sides]
             lo.append(a - margin[0])
             hi.append(bnd + margin[1])
+        # checkpoints written before the neighbour list lack its run maximum (restarts at 0)
+        self.checkpoint_optional = ("grid.most_neighbours",)
         self.neighbour_slots = math.ceil(s.neighbour_capacity
                                          * lattice_neighbours(setup.support / setup.dp))
         self.grid = grid = CellGrid(st.x, capacity, lo, hi, setup.support, periodic,
