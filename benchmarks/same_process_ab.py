@@ -13,7 +13,9 @@ benchmarks/results/same-process-ab.md.
                                          [--state RUN_DIR/checkpoint.npz]
 
 Both solvers take the same steps, so the script also prints the largest difference between
-their common fields at the end, over the field's largest value (0: the change is bit for bit).
+their common fields at the end, over the field's largest value (0: the change is bit for bit;
+meaningful on one thread only: with more, atomic sums and buffer spawns order particles and
+sums differently from run to run).
 ``--state`` starts both solvers from a run's checkpoint instead of the case's start (a developed
 flow: particles off their start lattice cost more per step in some code paths); fields one
 version has and the checkpoint lacks keep that solver's own start values.

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from taichi_flow.analysis.slugs import periodogram, uniform_samples
+from taichi_flow.analysis.slugs import periodogram, periodogram_peak, uniform_samples
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results" / "slug-spectrum.md"
@@ -35,17 +35,16 @@ def uniform_holdup(run: Path, start: float) -> tuple[np.ndarray, float]:
     return uniform_samples(t[keep], h[keep])  # as summary.json's slug_frequency_hz does
 
 
-def peak(freq: np.ndarray, power: np.ndarray) -> float:
-    return float(freq[1:][np.argmax(power[1:])])
+def hz(value: float | None, digits: int) -> str:
+    return "–" if value is None else f"{value:.{digits}f}"
 
 
-def welch_peak(signal: np.ndarray, dt: float, segment: int) -> float:
+def welch_peak(signal: np.ndarray, dt: float, segment: int) -> float | None:
     """Peak of the mean Hann-windowed periodogram of half-overlapping segments."""
     window = np.hanning(segment)
-    starts = range(0, len(signal) - segment + 1, segment // 2)
-    power = np.mean([np.abs(np.fft.rfft((signal[s:s + segment] - signal[s:s + segment].mean())
-                                        * window)) ** 2 for s in starts], axis=0)
-    return peak(np.fft.rfftfreq(segment, dt), power)
+    spectra = [periodogram(signal[s:s + segment], dt, window)
+               for s in range(0, len(signal) - segment + 1, segment // 2)]
+    return periodogram_peak(spectra[0][0], np.mean([p for _, p in spectra], axis=0))
 
 
 def main() -> None:
@@ -68,12 +67,12 @@ def main() -> None:
     for run in args.runs:
         signal, dt = uniform_holdup(run, args.start)
         n = int(round(args.segment / dt))
-        whole = peak(*periodogram(signal, dt))
-        welch = welch_peak(signal, dt, n) if len(signal) >= n else float("nan")
-        windows = [peak(*periodogram(signal[s:s + n], dt))
+        whole = periodogram_peak(*periodogram(signal, dt))
+        welch = welch_peak(signal, dt, n) if len(signal) >= n else None
+        windows = [periodogram_peak(*periodogram(signal[s:s + n], dt))
                    for s in range(0, len(signal) - n + 1, n)]
-        row = (f"| {run} | {len(signal) * dt:.1f} | {whole:.3f} | {welch:.3f} | "
-               f"{' / '.join(f'{w:.2f}' for w in windows)} |")
+        row = (f"| {run} | {len(signal) * dt:.1f} | {hz(whole, 3)} | {hz(welch, 3)} | "
+               f"{' / '.join(hz(w, 2) for w in windows)} |")
         print(row)
         lines.append(row)
     args.out.write_text("\n".join(lines) + "\n")

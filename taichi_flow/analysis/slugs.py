@@ -236,8 +236,7 @@ class SlugMonitor:
         the samples from statistics_from on."""
         if len(self.times) < 8:
             return None
-        freq, power = self._periodogram()
-        return float(freq[1:][np.argmax(power[1:])]) if power[1:].max() > 0 else None
+        return periodogram_peak(*self._periodogram())
 
     def passage_rate(self) -> float | None:
         """Slugs passing the probe per second, over the samples from statistics_from on (a
@@ -317,9 +316,18 @@ def uniform_samples(t: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, floa
     return np.interp(uniform, t, values), float(uniform[1] - uniform[0])
 
 
-def periodogram(signal: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """One-sided periodogram |FFT|² of the mean-removed signal sampled every dt."""
+def periodogram(signal: np.ndarray, dt: float,
+                window: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided periodogram |FFT|² of the mean-removed signal sampled every dt (times
+    ``window``, e.g. a Hann taper, if given)."""
     x = np.asarray(signal, dtype=np.float64)
     x = x - x.mean()
+    if window is not None:
+        x = x * window
     spectrum = np.abs(np.fft.rfft(x)) ** 2 / len(x)
     return np.fft.rfftfreq(len(x), dt), spectrum
+
+
+def periodogram_peak(freq: np.ndarray, power: np.ndarray) -> float | None:
+    """The frequency of the largest power above f = 0; None for a flat (zero) spectrum."""
+    return float(freq[1:][np.argmax(power[1:])]) if power[1:].max() > 0 else None

@@ -121,8 +121,8 @@ class SPHSolver:
             hi.append(bnd + margin[1])
         # checkpoints written before the neighbour list lack its run maximum (restarts at 0)
         self.checkpoint_optional = ("grid.most_neighbours",)
-        self.neighbour_slots = math.ceil(s.neighbour_capacity
-                                         * lattice_neighbours(setup.support / setup.dp))
+        self.lattice_neighbours = lattice_neighbours(setup.support / setup.dp)
+        self.neighbour_slots = math.ceil(s.neighbour_capacity * self.lattice_neighbours)
         self.grid = grid = CellGrid(st.x, capacity, lo, hi, setup.support, periodic,
                                     s.cells_per_support, self.neighbour_slots)
 
@@ -591,7 +591,7 @@ class SPHSolver:
             return (f"a particle had {most} neighbours within κh by {where}, more than its "
                     f"{self.neighbour_slots} list slots (sph.neighbour_capacity = "
                     f"{s.neighbour_capacity} × the start lattice's "
-                    f"{lattice_neighbours(self.setup.support / self.setup.dp)}): the particles "
+                    f"{self.lattice_neighbours}): the particles "
                     f"clumped; {knobs}, or raise sph.neighbour_capacity")
         if self.pool is not None and self.pool.overflow[None] > 0:
             return (f"the particle pool ({self.state.capacity} = initial count + "
