@@ -118,7 +118,7 @@ def main() -> None:
                      f"{r['wall']:.0f} | {r['speed']} |")
     RESULTS.mkdir(exist_ok=True)
     stem = RESULTS / f"capillary-rise{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
     fig = Figure(figsize=(6, 4), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
@@ -130,7 +130,7 @@ def main() -> None:
     ax.set_ylabel("rise of the gap over the outer channel / Jurin")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.savefig(stem.with_suffix(".png"), dpi=110)
+    fig.savefig(stem.with_name(stem.name + ".png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -160,8 +160,8 @@ def write_table(rows, args) -> None:
     for r in rows:
         lines.append("| " + " | ".join(fmt(v) for v in r) + " |")
     stem = RESULTS / f"cavity-{args.method}{args.suffix}-time-vs-error"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows, default=str))
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, default=str))
 
 
 def sys_args(args):

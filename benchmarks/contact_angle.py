@@ -82,8 +82,8 @@ def main() -> None:
     lines += [f"| {a:g} | {b:.2f} | {b - a:+.2f} | {d or 0:+.2f} | {w:.1f} | {m:.3g} |"
               for a, b, d, w, m in rows]
     stem = RESULTS / f"contact-angle-{args.method}{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".json").write_text(json.dumps(
         {"rows": rows, "slope": slope, "intercept": intercept, "r2": r2, "mae_deg": mae}))
     fig = Figure(figsize=(5, 4.5), layout="constrained")
     FigureCanvasAgg(fig)
@@ -94,7 +94,7 @@ def main() -> None:
     ax.set_ylabel("observed θ [°]")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.savefig(stem.with_suffix(".png"), dpi=110)
+    fig.savefig(stem.with_name(stem.name + ".png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -75,8 +75,8 @@ def main() -> None:
                      f"{r['delayed']:.4f} | {r['steps']} | {r['wall']:.0f} | {r['rate']:.3g} | "
                      f"{r['neighbours']:.1f} |")
     stem = RESULTS / f"dam-break-sph{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows))
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".json").write_text(json.dumps(rows))
 
 
 if __name__ == "__main__":

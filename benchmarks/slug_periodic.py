@@ -143,8 +143,8 @@ def write(rows, args) -> None:
 
 def save(stem: Path, lines: list[str], rows: list[dict]) -> None:
     """The table as stem.md and the rows as stem.json."""
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows, default=str, indent=1))
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, default=str, indent=1))
 
 
 if __name__ == "__main__":

@@ -131,8 +131,8 @@ def write(rows: list[dict], args) -> None:
                      f"beside it (thesis: {thesis})")
     RESULTS.mkdir(exist_ok=True)
     stem = RESULTS / f"slug-periodic-layouts{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows, indent=1))
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, indent=1))
     print("\n".join(lines))
 
 

@@ -107,8 +107,8 @@ def write(rows, args) -> None:
             lines.append(f"| ({pair}) | {n} | ok | {dp:.5g} | {ex:.5g} | {err:.4f} | "
                          f"{umax:.3g} | {ca:.3g} | {steps} | {wall:.0f} | {rate} | {extra} |")
     stem = RESULTS / f"static-bubble-{args.method}{args.suffix}"
-    stem.with_suffix(".md").write_text("\n".join(lines) + "\n")
-    stem.with_suffix(".json").write_text(json.dumps(rows, default=str))
+    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, default=str))
 
 
 if __name__ == "__main__":
