@@ -10,7 +10,8 @@
 #
 #   here:    bash benchmarks/device_checks.sh prepare     # wheels into .whl/, renders/ aside
 #   device:  run(command="bash benchmarks/device_checks.sh run", carry=[".whl"], timeout_s=540)
-#            (≈ 8 min; then, if the budget allows, `... run capillary-rise` in a second call)
+#            (≈ 8 min; then, if the budget allows, `... run capillary-rise` or
+#            `... run slug-sph-50` (the thesis-size periodic SPH pipe) in a second call)
 #   here:    bash benchmarks/device_checks.sh restore     # renders/ back
 #
 # Each check has its own time limit (the device gives one command 10 minutes); everything it
@@ -76,6 +77,15 @@ run_checks() {  # run_checks [CHECK ...]: the named checks (default: all but cap
     want capillary-rise && check capillary-rise 540 python3 -m taichi_flow.cli run \
         cases/capillary-rise-sph.yaml --set sph.resolution=168 --set backend.arch=gpu \
         --set output.vtk=false --out runs/capillary-rise-sph-168 --overwrite
+    # the thesis-size SPH pipe (54 054 particles, 965 000 steps for 30 s at Re 50: ≈ 15 h of one
+    # CPU core here) as far as one call gets, with a checkpoint every 0.5 s of flow that
+    # `taichi-flow run --resume` continues (here or on a later device call): `run slug-sph-50`
+    for reynolds in 10 50 100 500; do
+        want "slug-sph-$reynolds" && check "slug-sph-$reynolds" 540 python3 -m taichi_flow.cli \
+            run "cases/slug-periodic-re$reynolds-sph.yaml" --set backend.arch=gpu \
+            --set output.checkpoint_interval=0.5 --set output.vtk=false \
+            --out "runs/slug-periodic-re$reynolds-sph-gpu" --overwrite
+    done
     tar -czf "$OUT/results.tar.gz" benchmarks/results runs 2>/dev/null
 }
 
