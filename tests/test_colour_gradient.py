@@ -589,19 +589,24 @@ def test_moments_at_t0_are_the_imposed_state(f64, profile):
     assert light[fluid].min() == 0.0 and light[fluid].max() == 1.0  # sharp interfaces tested
 
 
-def test_a_mirror_symmetric_pipe_stays_mirror_symmetric(f64):
+@pytest.mark.parametrize("resolution, floor, symmetric", [(24, 0.0, True), (25, 0.03, True),
+                                                         (25, 0.0, False)])
+def test_a_mirror_symmetric_pipe_stays_mirror_symmetric(f64, resolution, floor, symmetric):
     """Mirror invariance y ↔ D − y of the two-phase LBM (walls with a contact angle, body force,
     Poiseuille start): a layout symmetric about the pipe's axis, a mirror pair of bubbles in
     contact range and one on the axis, keeps the phase field and ρ symmetric and u_y odd, node
-    for node, on an even lattice (the axis between two node rows). On an odd lattice the
-    centre of the pair's film is a node with both colours where ∇ψ is round-off, and the
-    recolouring's direction ∇ψ/|∇ψ| there is round-off too: the symmetry breaks within tens
-    of steps (benchmarks/results/slug-periodic-structured-starts.md)."""
+    for node, on an even lattice (the axis between two node rows). On an odd lattice the film
+    between the pair has nodes on the axis where ∇ψ is small and its y component round-off; the
+    recolouring's unit direction ∇ψ/|∇ψ| feeds that round-off back into the colours with a gain
+    ≈ 1/|∇ψ|, so the symmetry breaks within 200 steps (asymmetry 7e-4) — unless the direction
+    is ∇ψ / max(|∇ψ|, 0.03) (lbm.colour_gradient.direction_floor; 1e-6…1e-3 are not enough:
+    benchmarks/results/recolouring-direction-floor.md)."""
     from taichi_flow.config import load_case
 
     data = load_case("cases/slug-periodic-re50-lbm.yaml").model_dump()
     data["domain"]["size"] = [0.2, 0.1]
-    data["lbm"]["resolution"] = 24
+    data["lbm"]["resolution"] = resolution
+    data["lbm"]["colour_gradient"]["direction_floor"] = floor
     data["second_fluid"]["regions"] = [
         {"shape": "circle", "centre": [0.05, 0.05 + s * 0.024], "radius": 0.02} for s in (-1, 1)
     ] + [{"shape": "circle", "centre": [0.14, 0.05], "radius": 0.0125}]
@@ -610,6 +615,9 @@ def test_a_mirror_symmetric_pipe_stays_mirror_symmetric(f64):
     lf = solver.lattice_fields()
     phase = solver.fluid_fraction()
     assert np.abs(lf["uy"]).max() > 1e-4  # the bubbles deform and move across the pipe
+    if not symmetric:
+        assert np.abs(phase[:, ::-1] - phase).max() > 1e-6
+        return
     np.testing.assert_allclose(phase[:, ::-1], phase, rtol=0, atol=1e-11)
     np.testing.assert_allclose(lf["rho_r"][:, ::-1] + lf["rho_b"][:, ::-1],
                                lf["rho_r"] + lf["rho_b"], rtol=1e-12)

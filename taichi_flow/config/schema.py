@@ -227,6 +227,13 @@ class ColourGradient(Strict):
     beta: float = Field(0.99, gt=0, le=1.0, description="recolouring β (eq. 3.12.26)")
     beta_reference_resolution: int | None = Field(None, ge=4, description=(
         "scale β as β (N_ref/N)^(5/8) with N = lbm.resolution (thesis eq. 4.3.3; N_ref = 60)"))
+    direction_floor: float = Field(0.0, ge=0, le=0.5, description=(
+        "recolour along ∇ψ / max(|∇ψ|, floor) instead of ∇ψ / |∇ψ| (∇ψ per lattice spacing; "
+        "0: eq. 3.12.26 as it stands). The unit direction is singular where ∇ψ = 0 with both "
+        "colours present (a saddle of ψ, e.g. a film between two bubbles): a node there "
+        "separates the colours along a round-off direction. 0.03 keeps a mirror-symmetric start "
+        "mirror-symmetric to round-off on an odd lattice, at some Laplace accuracy "
+        "(benchmarks/results/recolouring-direction-floor.md)"))
     alpha_light: float = Field(0.2, gt=0, lt=1, description="rest weight of the lighter fluid")
     delta: float = Field(0.1, gt=0, lt=1, description="ψ half-width of the ω interpolation")
     rate_ratio: float = Field(0.8, gt=0, le=1.5, description="λ: s_0..6 = λ ω_eff (eq. 3.12.17)")

@@ -373,6 +373,7 @@ class ColourGradientSolver:
         sigma = setup.sigma
         has_tension = sigma > 0.0
         beta = setup.beta
+        direction_floor = cg.direction_floor
 
         self.f = [[ti.field(real, shape=(9, NXP, NYP)) for _ in range(2)] for _ in range(2)]
         self._cur = 0
@@ -694,7 +695,8 @@ class ColourGradientSolver:
                         for i in ti.static(range(9)):
                             f[i] += perturbation_i(i, cx, cy, cn, a)
                     for i in ti.static(range(9)):
-                        red = recoloured_red_i(i, f[i], rr, rb, cx, cy, cn, beta, phi_r, phi_b)
+                        red = recoloured_red_i(i, f[i], rr, rb, cx, cy, cn, beta, phi_r, phi_b,
+                                               direction_floor)
                         dst_r[i, x, y] = red
                         dst_b[i, x, y] = f[i] - red
 
