@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from slug_periodic import result_path
 
 from taichi_flow.config import load_case
 from taichi_flow.simulation import run
@@ -118,7 +119,7 @@ def main() -> None:
                      f"{r['wall']:.0f} | {r['speed']} |")
     RESULTS.mkdir(exist_ok=True)
     stem = RESULTS / f"capillary-rise{args.suffix}"
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
+    result_path(stem, ".md").write_text("\n".join(lines) + "\n")
     fig = Figure(figsize=(6, 4), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
@@ -130,7 +131,7 @@ def main() -> None:
     ax.set_ylabel("rise of the gap over the outer channel / Jurin")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.savefig(stem.with_name(stem.name + ".png"), dpi=110)
+    fig.savefig(result_path(stem, ".png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from slug_periodic import save
 
 from taichi_flow.analysis.cavity import run_cavity
 from taichi_flow.analysis.metrics import (
@@ -160,8 +161,7 @@ def write_table(rows, args) -> None:
     for r in rows:
         lines.append("| " + " | ".join(fmt(v) for v in r) + " |")
     stem = RESULTS / f"cavity-{args.method}{args.suffix}-time-vs-error"
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
-    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, default=str))
+    save(stem, lines, rows)
 
 
 def sys_args(args):

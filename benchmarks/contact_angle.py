@@ -12,7 +12,6 @@ benchmarks/results/contact-angle-<method>.md and .png.
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 import tempfile
 import time
@@ -21,6 +20,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from slug_periodic import result_path, save
 
 from taichi_flow.config import load_case
 from taichi_flow.simulation import run
@@ -82,9 +82,8 @@ def main() -> None:
     lines += [f"| {a:g} | {b:.2f} | {b - a:+.2f} | {d or 0:+.2f} | {w:.1f} | {m:.3g} |"
               for a, b, d, w, m in rows]
     stem = RESULTS / f"contact-angle-{args.method}{args.suffix}"
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
-    stem.with_name(stem.name + ".json").write_text(json.dumps(
-        {"rows": rows, "slope": slope, "intercept": intercept, "r2": r2, "mae_deg": mae}))
+    save(stem, lines, {"rows": rows, "slope": slope, "intercept": intercept, "r2": r2,
+                       "mae_deg": mae})
     fig = Figure(figsize=(5, 4.5), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
@@ -94,7 +93,7 @@ def main() -> None:
     ax.set_ylabel("observed θ [°]")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.savefig(stem.with_name(stem.name + ".png"), dpi=110)
+    fig.savefig(result_path(stem, ".png"), dpi=110)
 
 
 if __name__ == "__main__":

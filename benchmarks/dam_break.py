@@ -12,12 +12,13 @@ benchmarks/results/dam-break-sph<suffix>.md.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import platform
 import tempfile
 import time
 from pathlib import Path
+
+from slug_periodic import save
 
 from taichi_flow.analysis.references import martin_moyce
 from taichi_flow.config import load_case
@@ -75,8 +76,7 @@ def main() -> None:
                      f"{r['delayed']:.4f} | {r['steps']} | {r['wall']:.0f} | {r['rate']:.3g} | "
                      f"{r['neighbours']:.1f} |")
     stem = RESULTS / f"dam-break-sph{args.suffix}"
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
-    stem.with_name(stem.name + ".json").write_text(json.dumps(rows))
+    save(stem, lines, rows)
 
 
 if __name__ == "__main__":

@@ -141,10 +141,15 @@ def write(rows, args) -> None:
     save(RESULTS / f"slug-periodic-{args.method}{args.suffix}", lines, rows)
 
 
-def save(stem: Path, lines: list[str], rows: list[dict]) -> None:
-    """The table as stem.md and the rows as stem.json."""
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
-    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, default=str, indent=1))
+def result_path(stem: Path, extension: str) -> Path:
+    """stem + extension (Path.with_suffix would cut a --suffix that holds a dot, e.g. -0.03)."""
+    return stem.with_name(stem.name + extension)
+
+
+def save(stem: Path, lines: list[str], rows) -> None:
+    """The table as stem.md and the rows (any JSON-able data) as stem.json."""
+    result_path(stem, ".md").write_text("\n".join(lines) + "\n")
+    result_path(stem, ".json").write_text(json.dumps(rows, default=str, indent=1))
 
 
 if __name__ == "__main__":

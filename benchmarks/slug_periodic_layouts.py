@@ -25,6 +25,8 @@ import re
 import time
 from pathlib import Path
 
+from slug_periodic import save
+
 from taichi_flow.config import case_from_dict, load_case
 from taichi_flow.simulation import run
 
@@ -131,8 +133,7 @@ def write(rows: list[dict], args) -> None:
                      f"beside it (thesis: {thesis})")
     RESULTS.mkdir(exist_ok=True)
     stem = RESULTS / f"slug-periodic-layouts{args.suffix}"
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
-    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, indent=1))
+    save(stem, lines, rows)
     print("\n".join(lines))
 
 

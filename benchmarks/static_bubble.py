@@ -12,11 +12,12 @@ benchmarks/results/static-bubble-<method>.md.
 from __future__ import annotations
 
 import argparse
-import json
 import platform
 import tempfile
 import time
 from pathlib import Path
+
+from slug_periodic import save
 
 from taichi_flow.analysis.metrics import convergence_order
 from taichi_flow.config import load_case
@@ -107,8 +108,7 @@ def write(rows, args) -> None:
             lines.append(f"| ({pair}) | {n} | ok | {dp:.5g} | {ex:.5g} | {err:.4f} | "
                          f"{umax:.3g} | {ca:.3g} | {steps} | {wall:.0f} | {rate} | {extra} |")
     stem = RESULTS / f"static-bubble-{args.method}{args.suffix}"
-    stem.with_name(stem.name + ".md").write_text("\n".join(lines) + "\n")
-    stem.with_name(stem.name + ".json").write_text(json.dumps(rows, default=str))
+    save(stem, lines, rows)
 
 
 if __name__ == "__main__":

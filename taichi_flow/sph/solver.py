@@ -66,6 +66,9 @@ def wall_contact_tension(case, layout, sigma: float) -> np.ndarray:
 class SPHSolver:
     """Single-phase WCSPH for one :class:`~taichi_flow.config.Case` (backend.init first)."""
 
+    # checkpoints written before the neighbour list lack its run maximum (restarts at 0)
+    checkpoint_optional = ("grid.most_neighbours",)
+
     def __init__(self, case, live: bool = False):
         self.case = case
         s = case.sph
@@ -119,8 +122,6 @@ class SPHSolver:
                       if getattr(b, side).type == "open" else 0.0 for side in sides]
             lo.append(a - margin[0])
             hi.append(bnd + margin[1])
-        # checkpoints written before the neighbour list lack its run maximum (restarts at 0)
-        self.checkpoint_optional = ("grid.most_neighbours",)
         self.lattice_neighbours = lattice_neighbours(setup.support / setup.dp)
         self.neighbour_slots = math.ceil(s.neighbour_capacity * self.lattice_neighbours)
         self.grid = grid = CellGrid(st.x, capacity, lo, hi, setup.support, periodic,
